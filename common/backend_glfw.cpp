@@ -1,0 +1,189 @@
+// Window backend: a GLFW window with the framebuffer the scene needs, a Dear ImGui panel (OpenGL2
+// backend) to change the variant and parameters live, and keys. Built as lib/libcglab_window.so.
+//   Esc quit · Tab / Right next variant · Left previous variant · H hide the panel
+//   S save a screenshot · Space pause the animation
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl2.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "backend.h"
+#include "errors.h"
+
+namespace cglab {
+
+namespace {
+
+std::string last_glfw_error;
+
+void remember_glfw_error(int, const char* description) { last_glfw_error = description; }
+
+struct Keys {
+  int variant_step = 0;
+  bool screenshot = false;
+  bool toggle_panel = false;
+  bool toggle_pause = false;
+};
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+  if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+  auto* keys = static_cast<Keys*>(glfwGetWindowUserPointer(window));
+  switch (key) {
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case GLFW_KEY_TAB:
+    case GLFW_KEY_RIGHT: keys->variant_step = 1; break;
+    case GLFW_KEY_LEFT: keys->variant_step = -1; break;
+    case GLFW_KEY_S: keys->screenshot = true; break;
+    case GLFW_KEY_H: keys->toggle_panel = true; break;
+    case GLFW_KEY_SPACE: keys->toggle_pause = true; break;
+    default: break;
+  }
+}
+
+// One widget per parameter; a change goes through ParamValues::set, so it is range-checked.
+void draw_panel(WindowSession& session) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::Begin("cglab", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  const auto& variants = session.variants();
+  int current = session.variant();
+  if (ImGui::BeginCombo("variant", variants[current].name.c_str())) {
+    for (int i = 0; i < static_cast<int>(variants.size()); ++i) {
+      if (ImGui::Selectable(variants[i].name.c_str(), i == current)) session.select_variant(i);
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::TextWrapped("%s", variants[session.variant()].meaning.c_str());
+  ParamValues& params = session.params();
+  bool changed = false;
+  for (const ParamSpec& spec : params.specs()) {
+    if (spec.is_choice) {
+      int index = params.choice_index(spec.name);
+      if (ImGui::BeginCombo(spec.name.c_str(), spec.choices[index].name.c_str())) {
+        for (const Choice& c : spec.choices) {
+          if (ImGui::Selectable(c.name.c_str(), c.name == params.text(spec.name))) {
+            params.set(spec.name, c.name);
+            changed = true;
+          }
+        }
+        ImGui::EndCombo();
+      }
+    } else if (spec.integer) {
+      int v = params.integer(spec.name);
+      if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max))) {
+        params.set(spec.name, std::to_string(v));
+        changed = true;
+      }
+    } else {
+      float v = float(params.num(spec.name));
+      if (ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.min), float(spec.max))) {
+        params.set(spec.name, std::to_string(v));
+        changed = true;
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
+  }
+  if (changed) session.params_changed();
+  ImGui::TextDisabled("Esc quit  Tab next  H panel  S screenshot  Space pause");
+  ImGui::End();
+}
+
+class GlfwBackend final : public WindowBackend {
+ public:
+  explicit GlfwBackend(const ContextRequest& request) {
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+      throw RuntimeError("window backend: no display (DISPLAY is not set); run under xvfb-run or use --headless");
+    }
+    glfwSetErrorCallback(remember_glfw_error);
+    if (!glfwInit()) throw RuntimeError("window backend: cannot open the display: " + last_glfw_error);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_RED_BITS, 8);
+    glfwWindowHint(GLFW_GREEN_BITS, 8);
+    glfwWindowHint(GLFW_BLUE_BITS, 8);
+    glfwWindowHint(GLFW_ALPHA_BITS, 8);
+    glfwWindowHint(GLFW_DEPTH_BITS, request.needs.depth_bits);
+    glfwWindowHint(GLFW_STENCIL_BITS, request.needs.stencil_bits);
+    glfwWindowHint(GLFW_ACCUM_RED_BITS, request.needs.accum_bits);
+    glfwWindowHint(GLFW_ACCUM_GREEN_BITS, request.needs.accum_bits);
+    glfwWindowHint(GLFW_ACCUM_BLUE_BITS, request.needs.accum_bits);
+    glfwWindowHint(GLFW_ACCUM_ALPHA_BITS, request.needs.accum_bits);
+    glfwWindowHint(GLFW_SAMPLES, request.needs.samples);
+    window_ = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
+    if (!window_) {
+      glfwTerminate();
+      throw RuntimeError("window backend: cannot create the window: " + last_glfw_error);
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSetWindowUserPointer(window_, &keys_);
+    glfwSetKeyCallback(window_, on_key);  // before ImGui, which chains to it
+  }
+
+  ~GlfwBackend() override {
+    if (imgui_ready_) {
+      ImGui_ImplOpenGL2_Shutdown();
+      ImGui_ImplGlfw_Shutdown();
+      ImGui::DestroyContext();
+    }
+    glfwMakeContextCurrent(nullptr);
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    glfwSetErrorCallback(nullptr);
+  }
+
+  ProcLoader proc_loader() const override { return glfwGetProcAddress; }
+
+  void run(WindowSession& session, int frames, double time) override {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // leave no imgui.ini behind
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL2_Init();
+    imgui_ready_ = true;
+    bool panel = frames == 0;  // a counted run is a capture: the frame stays as the golden shows it
+    bool paused = false;
+    double clock = glfwGetTime();
+    for (int frame = 0; frames == 0 || frame < frames; ++frame) {
+      glfwPollEvents();
+      const bool closing = glfwWindowShouldClose(window_);
+      if (keys_.variant_step != 0) {
+        const int n = static_cast<int>(session.variants().size());
+        session.select_variant((session.variant() + keys_.variant_step + n) % n);
+      }
+      if (keys_.toggle_panel) panel = !panel;
+      if (keys_.toggle_pause) paused = !paused;
+      const double now = glfwGetTime();
+      if (frames == 0 && !paused) time += now - clock;
+      clock = now;
+      session.draw(time);
+      if (closing || frame + 1 == frames) session.capture();
+      if (keys_.screenshot) session.screenshot();
+      keys_ = Keys{};
+      if (closing) break;
+      if (panel) {
+        ImGui_ImplOpenGL2_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        draw_panel(session);
+        ImGui::Render();
+        ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+      }
+      glfwSwapBuffers(window_);
+    }
+  }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  Keys keys_;
+  bool imgui_ready_ = false;
+};
+
+}  // namespace
+
+}  // namespace cglab
+
+extern "C" cglab::WindowBackend* cglab_create_window_backend(const cglab::ContextRequest* request) {
+  return new cglab::GlfwBackend(*request);
+}

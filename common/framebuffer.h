@@ -1,0 +1,23 @@
+// What a scene asks of the framebuffer. A backend creates exactly this (or the smallest
+// configuration its driver offers that contains it) and nothing more.
+#pragma once
+
+namespace cglab {
+
+struct FramebufferNeeds {
+  int depth_bits = 0;    // 0: no depth buffer
+  int stencil_bits = 0;  // 0: no stencil buffer
+  int accum_bits = 0;    // bits per channel of the accumulation buffer; 0: none
+  int samples = 0;       // multisample count; 0: single-sampled
+  bool glsl = false;     // the scene compiles shaders (needs GL 2.0)
+};
+
+// What the context really has, read back with glGetIntegerv after creation.
+struct FramebufferGot {
+  int depth_bits = 0;
+  int stencil_bits = 0;
+  int accum_bits = 0;
+  int samples = 0;
+};
+
+}  // namespace cglab

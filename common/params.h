@@ -1,0 +1,71 @@
+// Demo parameters: what a demo declares (name, default, range or choices, meaning) and the values a
+// run uses. Values come from a variant's preset, then --set, then live edits in the window.
+#pragma once
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cglab {
+
+struct Choice {
+  std::string name;  // what the user types, e.g. "lequal"
+  int value;         // what GL gets, e.g. GL_LEQUAL
+};
+
+struct ParamSpec {
+  std::string name;
+  std::string meaning;
+  std::string default_value;
+  bool is_choice = false;
+  double min = 0, max = 0;   // numbers only
+  bool integer = false;      // numbers only
+  std::vector<Choice> choices;
+
+  static ParamSpec number(std::string name, double def, double min, double max, std::string meaning);
+  static ParamSpec integral(std::string name, int def, int min, int max, std::string meaning);
+  static ParamSpec choice(std::string name, std::string def, std::vector<Choice> choices,
+                          std::string meaning);
+  static ParamSpec toggle(std::string name, bool def, std::string meaning);  // choice off|on
+
+  // Parses and checks `text`; throws UsageError naming the parameter and the allowed values.
+  std::string validate(const std::string& text) const;
+  // The --list-params line: name, default, min, max, meaning (or name, default, a|b|c, "", meaning).
+  std::string listing() const;
+};
+
+using Settings = std::vector<std::pair<std::string, std::string>>;  // parameter name, value
+
+// A named preset of parameter values: one picture of the lecture.
+struct Variant {
+  std::string name;
+  std::string meaning;
+  Settings preset;  // applied over the defaults; --set applies over this
+};
+
+// The current value of every parameter of a demo, always valid against its specs.
+class ParamValues {
+ public:
+  explicit ParamValues(const std::vector<ParamSpec>& specs);
+
+  void set(const std::string& name, const std::string& text);  // throws UsageError
+  void set_assignment(const std::string& key_equals_value);     // "KEY=VALUE", throws UsageError
+  void reset();
+
+  double num(const std::string& name) const;
+  int integer(const std::string& name) const;
+  bool on(const std::string& name) const;               // a toggle
+  const std::string& text(const std::string& name) const;
+  int choice_value(const std::string& name) const;       // the GL enum of a choice
+  int choice_index(const std::string& name) const;
+
+  const std::vector<ParamSpec>& specs() const { return *specs_; }
+  const ParamSpec& spec(const std::string& name) const;
+  const std::map<std::string, std::string>& all() const { return values_; }
+
+ private:
+  const std::vector<ParamSpec>* specs_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace cglab

@@ -1,0 +1,444 @@
+// The one CLI every demo shares (CLI11), and the path of a frame: backend, glad, init, draw,
+// GL error check, read-back, PNG, golden comparison, JSON.
+#include <CLI/CLI.hpp>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+
+#include "backend.h"
+#include "compare.h"
+#include "demo.h"
+#include "errors.h"
+
+namespace cglab {
+
+namespace {
+
+constexpr int kMaxSide = 8192;
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Options {
+  std::string backend;
+  bool headless = false;
+  std::string variant;
+  bool list_variants = false, list_params = false, list_backends = false;
+  std::string size = "512x512";
+  double time = 0;
+  int frames = 0;
+  std::vector<std::string> sets;
+  std::string out, compare, diff;
+  bool json = false, bench = false;
+  int width = 0, height = 0;
+};
+
+void parse_size(Options& o) {
+  static const std::regex form("([0-9]{1,6})x([0-9]{1,6})");
+  std::smatch m;
+  if (!std::regex_match(o.size, m, form)) throw UsageError("--size expects WxH (e.g. 256x256), got '" + o.size + "'");
+  o.width = std::stoi(m[1]);
+  o.height = std::stoi(m[2]);
+  if (o.width < 1 || o.height < 1 || o.width > kMaxSide || o.height > kMaxSide) {
+    throw UsageError("--size " + o.size + ": each side must be 1.." + std::to_string(kMaxSide));
+  }
+}
+
+std::string choose_backend(const Options& o) {
+  const auto built = built_backends();
+  if (o.headless) {
+    for (const auto& b : built) {
+      if (is_headless(b)) return b;
+    }
+    throw RuntimeError("no headless backend was built");
+  }
+  const std::string name = o.backend.empty() ? "window" : o.backend;
+  if (std::find(built.begin(), built.end(), name) == built.end()) {
+    throw RuntimeError("backend " + name + " was not built in this copy (built: " +
+                       [&] { std::string s; for (const auto& b : built) s += (s.empty() ? "" : ", ") + b; return s; }() + ")");
+  }
+  return name;
+}
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+const CompareApi& compare_api() {
+  static const CompareApi* api = [] {
+    using Get = const CompareApi* (*)();
+    return reinterpret_cast<Get>(load_module_symbol("libcglab_compare.so", "cglab_compare_api"))();
+  }();
+  return *api;
+}
+
+// Loads GL through the backend and reads back what the context really has.
+FramebufferGot load_gl(const Backend& backend, const FramebufferNeeds& needs) {
+  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(backend.proc_loader()))) {
+    throw RuntimeError("glad could not load OpenGL through the backend");
+  }
+  if (needs.glsl && !GLAD_GL_VERSION_2_0) throw RuntimeError("this scene needs GLSL (OpenGL 2.0)");
+  FramebufferGot got;
+  glGetIntegerv(GL_DEPTH_BITS, &got.depth_bits);
+  glGetIntegerv(GL_STENCIL_BITS, &got.stencil_bits);
+  glGetIntegerv(GL_ACCUM_RED_BITS, &got.accum_bits);
+  glGetIntegerv(GL_SAMPLES, &got.samples);
+  check_gl_errors("while creating the context");
+  if (got.depth_bits < needs.depth_bits || got.stencil_bits < needs.stencil_bits ||
+      got.accum_bits < needs.accum_bits || got.samples < needs.samples) {
+    throw RuntimeError("the context lacks a buffer the scene needs (got depth " + std::to_string(got.depth_bits) +
+                       ", stencil " + std::to_string(got.stencil_bits) + ", accum " + std::to_string(got.accum_bits) +
+                       ", samples " + std::to_string(got.samples) + ")");
+  }
+  return got;
+}
+
+Image read_frame(int width, int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(static_cast<size_t>(width) * height * 3);
+  std::vector<std::uint8_t> bottom_up(image.rgb.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  const size_t row = static_cast<size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
+  }
+  return image;
+}
+
+// One demo in one context: the frame as the base prepares it, the demo draws it, GL checks it.
+class Scene {
+ public:
+  Scene(const DemoFactory& factory, const std::string& backend_name, const ParamValues& params,
+        const FramebufferNeeds& needs, int width, int height, double time, const std::string& label)
+      : label_(label),
+        demo_(factory()),
+        needs_(needs),
+        backend_(create_backend(backend_name, ContextRequest{width, height, needs, "cglab " + label})),
+        frame_{params, width, height, time, load_gl(*backend_, needs)} {
+    demo_->init(frame_);
+    check_gl_errors("after init of " + label_);
+  }
+
+  void draw(double time) {
+    frame_.time = time;
+    glViewport(0, 0, frame_.width, frame_.height);
+    // The base clears exactly the buffers the scene asked for, to black, depth 1 and stencil 0.
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1);
+    glClearStencil(0);
+    GLbitfield mask = GL_COLOR_BUFFER_BIT;
+    if (needs_.depth_bits) mask |= GL_DEPTH_BUFFER_BIT;
+    if (needs_.stencil_bits) mask |= GL_STENCIL_BUFFER_BIT;
+    if (needs_.accum_bits) mask |= GL_ACCUM_BUFFER_BIT;
+    glClear(mask);
+    demo_->draw(frame_);
+    check_gl_errors("after a frame of " + label_);
+  }
+
+  Image read() { return read_frame(frame_.width, frame_.height); }
+  Metrics metrics() {
+    Metrics m = demo_->metrics(frame_);
+    check_gl_errors("while reading the metrics of " + label_);
+    return m;
+  }
+  Backend& backend() { return *backend_; }
+  const FramebufferGot& framebuffer() const { return frame_.framebuffer; }
+
+ private:
+  std::string label_;  // demo/variant, for error messages
+  std::unique_ptr<Demo> demo_;
+  FramebufferNeeds needs_;
+  std::unique_ptr<Backend> backend_;
+  Frame frame_;
+};
+
+class Program {
+ public:
+  Program(const DemoFactory& factory, Options options)
+      : factory_(factory), probe_(factory()), info_(probe_->info()), options_(std::move(options)),
+        params_(info_.params) {}
+
+  int run() {
+    if (options_.list_variants) {
+      for (const auto& v : info_.variants) std::cout << v.name << "\n";
+      return 0;
+    }
+    if (options_.list_params) {
+      for (const auto& p : info_.params) std::cout << p.listing() << "\n";
+      return 0;
+    }
+    if (options_.list_backends) {
+      for (const auto& b : built_backends()) std::cout << b << "\n";
+      return 0;
+    }
+    select_variant(find_variant(options_.variant));
+    backend_ = choose_backend(options_);
+    if (!options_.out.empty()) check_writable(options_.out, "--out");
+    if (!options_.diff.empty()) check_writable(options_.diff, "--diff");
+    if (options_.bench) return bench();
+    return render();
+  }
+
+  const DemoInfo& info() const { return info_; }
+
+ private:
+  int find_variant(const std::string& name) const {
+    if (name.empty()) return 0;
+    std::string known;
+    for (size_t i = 0; i < info_.variants.size(); ++i) {
+      if (info_.variants[i].name == name) return static_cast<int>(i);
+      known += (known.empty() ? "" : ", ") + info_.variants[i].name;
+    }
+    throw UsageError("unknown variant '" + name + "' (known: " + known + ")");
+  }
+
+  // Defaults, then the variant's preset, then --set.
+  void select_variant(int index) {
+    variant_ = index;
+    params_.reset();
+    for (const auto& [name, value] : info_.variants[index].preset) params_.set(name, value);
+    for (const auto& s : options_.sets) params_.set_assignment(s);
+  }
+
+  std::string where() const { return info_.name + "/" + info_.variants[variant_].name; }
+
+  int render() {
+    const auto start = Clock::now();
+    const double time = options_.time;
+    Scene scene(factory_, backend_, params_, probe_->needs(params_), options_.width, options_.height, time, where());
+    const double setup_ms = ms_since(start);
+    double render_ms = 0;
+    if (is_headless(backend_)) {
+      const auto t0 = Clock::now();
+      scene.draw(time);
+      glFinish();
+      render_ms = ms_since(t0);
+      frame_ = scene.read();
+      metrics_ = scene.metrics();
+    } else {
+      run_window(scene, time);
+      if (!frame_) return 0;  // closed before any frame was kept
+    }
+    int status = 0;
+    if (!options_.out.empty()) write_png_atomic(*frame_, options_.out);
+    std::optional<CompareResult> compared;
+    if (!options_.compare.empty()) {
+      compared = compare();
+      if (!compared->passed) status = 1;
+    }
+    if (options_.json) print_json(scene, setup_ms, render_ms, compared);
+    if (compared && !compared->passed) {
+      std::cerr << info_.name << ": " << where() << " on " << backend_ << " differs from " << options_.compare
+                << ": " << compared->failing_pixels << " pixels over " << compared->tolerance.threshold_lsb
+                << " LSB (allowed " << compared->tolerance.max_failing_pixels << "), max " << compared->max_error_lsb
+                << " LSB\n";
+    }
+    return status;
+  }
+
+  CompareResult compare() {
+    const CompareApi& api = compare_api();
+    const std::string table = folder_of(folder_of(options_.compare)) + "/tolerances.json";
+    struct stat st {};
+    const Tolerance tolerance = stat(table.c_str(), &st) == 0
+                                    ? api.tolerance_for(table, info_.name, info_.variants[variant_].name)
+                                    : Tolerance{0, 0, "no tolerances.json beside the golden: exact match"};
+    const Image golden = api.read_png(options_.compare);
+    CompareResult result = api.compare_images(*frame_, golden, tolerance);
+    if (!options_.diff.empty()) write_png_atomic(api.amplified_difference(*frame_, golden, tolerance), options_.diff);
+    return result;
+  }
+
+  void print_json(Scene& scene, double setup_ms, double render_ms, const std::optional<CompareResult>& compared) {
+    nlohmann::json j;
+    j["demo"] = info_.name;
+    j["section"] = info_.section;
+    j["variant"] = info_.variants[variant_].name;
+    j["backend"] = backend_;
+    j["GL_RENDERER"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    j["GL_VERSION"] = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    j["size"] = {options_.width, options_.height};
+    const FramebufferGot& fb = scene.framebuffer();
+    j["framebuffer"] = {{"depth_bits", fb.depth_bits}, {"stencil_bits", fb.stencil_bits},
+                        {"accum_bits", fb.accum_bits}, {"samples", fb.samples}};
+    j["params"] = params_.all();
+    j["setup_ms"] = setup_ms;
+    j["render_ms"] = render_ms;
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [name, value] : metrics_) metrics[name] = value;
+    j["metrics"] = metrics;
+    if (compared) {
+      j["compare"] = {{"golden", options_.compare}, {"passed", compared->passed},
+                      {"max_error_lsb", compared->max_error_lsb}, {"rms_error_lsb", compared->rms_error_lsb},
+                      {"failing_pixels", compared->failing_pixels}, {"differing_pixels", compared->differing_pixels},
+                      {"threshold_lsb", compared->tolerance.threshold_lsb},
+                      {"max_failing_pixels", compared->tolerance.max_failing_pixels},
+                      {"reason", compared->tolerance.reason}};
+    }
+    std::cout << j.dump() << "\n";
+  }
+
+  class Session final : public WindowSession {
+   public:
+    Session(Program& program, Scene& scene) : program_(program), scene_(scene) {}
+    void draw(double time) override { scene_.draw(time); }
+    void capture() override {
+      program_.frame_ = scene_.read();
+      program_.metrics_ = scene_.metrics();
+    }
+    void screenshot() override {
+      const std::string path = program_.info_.name + "-" + program_.info_.variants[program_.variant_].name + "-" +
+                               std::to_string(++shots_) + ".png";
+      write_png_atomic(scene_.read(), path);
+      std::cout << "saved " << path << "\n";
+    }
+    const std::vector<Variant>& variants() const override { return program_.info_.variants; }
+    int variant() const override { return program_.variant_; }
+    void select_variant(int index) override { program_.select_variant(index); }
+    ParamValues& params() override { return program_.params_; }
+    void params_changed() override {}
+
+   private:
+    Program& program_;
+    Scene& scene_;
+    int shots_ = 0;
+  };
+
+  void run_window(Scene& scene, double time) {
+    Session session(*this, scene);
+    static_cast<WindowBackend&>(scene.backend()).run(session, options_.frames, time);
+  }
+
+  class Bench final : public BenchRunner {
+   public:
+    explicit Bench(Program& program) : program_(program) {
+      std::cout << "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb\n";
+    }
+    BenchSample measure(const Settings& settings, const FramebufferNeeds* needs) override {
+      ParamValues params = program_.params_;
+      for (const auto& [name, value] : settings) params.set(name, value);
+      const Options& o = program_.options_;
+      Scene scene(program_.factory_, program_.backend_, params, needs ? *needs : program_.probe_->needs(params),
+                  o.width, o.height, o.time, program_.where());
+      for (int i = 0; i < 2; ++i) scene.draw(o.time);  // warm-up: shader compiles, first-touch allocations
+      glFinish();
+      std::vector<double> ms;
+      const auto begin = Clock::now();
+      while (ms.size() < 5 || (ms.size() < 200 && ms_since(begin) < 300)) {
+        const auto t0 = Clock::now();
+        scene.draw(o.time);
+        glFinish();
+        ms.push_back(ms_since(t0));
+      }
+      std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+      return BenchSample{ms[ms.size() / 2], scene.read()};
+    }
+    bool backend_offers(const FramebufferNeeds& needs) override {
+      try {
+        create_backend(program_.backend_, ContextRequest{1, 1, needs, program_.where()});
+        return true;
+      } catch (const RuntimeError&) {
+        return false;
+      }
+    }
+    void row(const std::string& knob, const std::string& value, const BenchSample& sample,
+             const Image& reference) override {
+      const ImageError e = image_error(sample.image, reference);
+      std::cout << program_.backend_ << "," << knob << "," << value << "," << sample.ms_per_frame << ","
+                << e.rms_lsb << "," << e.max_lsb << "\n";
+    }
+
+   private:
+    Program& program_;
+  };
+
+  int bench() {
+    Bench runner(*this);
+    probe_->bench(runner);
+    return 0;
+  }
+
+  DemoFactory factory_;
+  std::unique_ptr<Demo> probe_;  // declares info and needs; never gets a context
+  DemoInfo info_;
+  Options options_;
+  ParamValues params_;
+  int variant_ = 0;
+  std::string backend_;
+  std::optional<Image> frame_;
+  Metrics metrics_;
+};
+
+const char* kControls =
+    "\nWindow controls: Esc quit, Tab/Right next variant, Left previous variant, H show/hide the\n"
+    "parameter panel, S save a screenshot (<demo>-<variant>-N.png), Space pause the animation.\n"
+    "Exit codes: 0 ok, 1 comparison failed or runtime error, 2 usage error.\n";
+
+}  // namespace
+
+void Demo::bench(BenchRunner& runner) {
+  // Without a quality knob the sweep is the current variant's frame time; its error is 0 by definition.
+  const BenchSample sample = runner.measure({});
+  runner.row("variant", "current", sample, sample.image);
+}
+
+int run_demo(int argc, char** argv, const DemoFactory& factory) {
+  std::string name = argc > 0 ? argv[0] : "demo";
+  name = name.substr(name.find_last_of('/') + 1);
+  try {
+    Options o;
+    const auto info = factory()->info();
+    CLI::App app(info.name + " — lecture " + info.section + ": " + info.summary, info.name);
+    app.add_option("--backend", o.backend, "window|osmesa|egl (default window)")
+        ->check(CLI::IsMember({"window", "osmesa", "egl"}));
+    app.add_flag("--headless", o.headless, "render off-screen: osmesa, or egl where OSMesa is not built");
+    app.add_option("--variant", o.variant, "variant to render (default: the first)");
+    app.add_flag("--list-variants", o.list_variants, "print one variant name per line");
+    app.add_flag("--list-params", o.list_params, "print one line per parameter: name, default, min|choices, max, meaning");
+    app.add_flag("--list-backends", o.list_backends, "print the backends this build has");
+    app.add_option("--size", o.size, "WxH (default 512x512)");
+    app.add_option("--time", o.time, "animation time of the rendered frame in seconds")->check(CLI::NonNegativeNumber);
+    app.add_option("--frames", o.frames, "window: exit after N frames (0 = until closed)")->check(CLI::NonNegativeNumber);
+    app.add_option("--set", o.sets, "KEY=VALUE, repeatable");
+    app.add_option("--out", o.out, "write the final frame to FILE.png");
+    app.add_option("--compare", o.compare, "compare the frame with GOLDEN.png");
+    app.add_option("--diff", o.diff, "with --compare: write the amplified difference to FILE.png");
+    app.add_flag("--json", o.json, "print one JSON object about the run");
+    app.add_flag("--bench", o.bench, "print the quality sweep as CSV");
+    app.footer(kControls);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << app.help();
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      throw UsageError(e.what());
+    }
+    if (o.headless && !o.backend.empty()) throw UsageError("--headless and --backend exclude each other");
+    if (!o.diff.empty() && o.compare.empty()) throw UsageError("--diff needs --compare");
+    if (!std::isfinite(o.time)) throw UsageError("--time must be a finite number");
+    parse_size(o);
+    Program program(factory, std::move(o));
+    return program.run();
+  } catch (const UsageError& e) {
+    std::cerr << name << ": usage: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace cglab

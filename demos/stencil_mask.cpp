@@ -1,0 +1,169 @@
+// stencil_mask — lecture 6.3 "Stencil Buffer": a 1-bit stencil (two states) masks the region that
+// is drawn. The slide's three pictures are the variants: the colour buffer without the stencil
+// test, the stencil buffer made visible, the colour buffer with the stencil test.
+//
+// Pass 1 writes a star into the stencil buffer (colour writes off). Pass 2 draws the scene through
+// glStencilFunc(func, ref, mask) and glStencilOp(sfail, dpfail, dppass). (The slide writes the
+// second argument as "dppass"; GL calls it dpfail: stencil test passed, depth test failed.)
+// With depth_test=on the triangle hides part of the disc, so dpfail has fragments to act on.
+#include <cmath>
+
+#include "demo.h"
+#include "gl_choices.h"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void draw_star(float radius) {
+  glBegin(GL_TRIANGLE_FAN);  // a star is convex as seen from its centre
+  glVertex2f(0, 0);
+  for (int i = 0; i <= 10; ++i) {
+    const double a = kPi / 2 + i * kPi / 5;
+    const float r = (i % 2 == 0) ? radius : radius * 0.42f;
+    glVertex2f(float(r * std::cos(a)), float(r * std::sin(a)));
+  }
+  glEnd();
+}
+
+void draw_disc(float cx, float cy, float r, float z) {
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex3f(cx, cy, z);
+  for (int i = 0; i <= 48; ++i) {
+    const double a = i * 2 * kPi / 48;
+    glVertex3f(float(cx + r * std::cos(a)), float(cy + r * std::sin(a)), z);
+  }
+  glEnd();
+}
+
+// The scene the mask is applied to. glOrtho looks down -z, so a larger z is nearer.
+void draw_scene(float aspect) {
+  glBegin(GL_QUADS);  // background: a colour ramp, farthest
+  glColor3f(0.10f, 0.20f, 0.60f); glVertex3f(-aspect, -1, -0.9f);
+  glColor3f(0.10f, 0.60f, 0.50f); glVertex3f(aspect, -1, -0.9f);
+  glColor3f(0.90f, 0.80f, 0.30f); glVertex3f(aspect, 1, -0.9f);
+  glColor3f(0.80f, 0.30f, 0.40f); glVertex3f(-aspect, 1, -0.9f);
+  glEnd();
+  glColor3f(0.95f, 0.35f, 0.10f);  // triangle, nearest, drawn first
+  glBegin(GL_TRIANGLES);
+  glVertex3f(-0.75f, -0.70f, 0.5f);
+  glVertex3f(0.35f, -0.70f, 0.5f);
+  glVertex3f(-0.20f, 0.35f, 0.5f);
+  glEnd();
+  glColor3f(0.20f, 0.85f, 0.30f);  // disc, behind the triangle, drawn after it
+  draw_disc(0.25f, 0.10f, 0.55f, 0.0f);
+}
+
+void draw_fullscreen_quad(float aspect) {
+  glBegin(GL_QUADS);
+  glVertex2f(-aspect, -1);
+  glVertex2f(aspect, -1);
+  glVertex2f(aspect, 1);
+  glVertex2f(-aspect, 1);
+  glEnd();
+}
+
+class StencilMask final : public cglab::Demo {
+ public:
+  cglab::DemoInfo info() const override {
+    using cglab::ParamSpec;
+    return {"stencil_mask",
+            "6.3 Stencil Buffer",
+            "a star written into a 1-bit stencil buffer masks the scene",
+            {{"color_without_stencil", "the colour buffer without the stencil test", {{"stencil_test", "off"}}},
+             {"stencil_buffer", "the stencil buffer made visible: white where it holds 1", {{"view", "stencil"}}},
+             {"color_with_stencil", "the colour buffer with the stencil test: only the star shows the scene", {}}},
+            {ParamSpec::toggle("stencil_test", true, "glEnable(GL_STENCIL_TEST) for the scene pass"),
+             ParamSpec::choice("view", "color", {{"color", 0}, {"stencil", 1}},
+                               "show the colour buffer or the stencil buffer after the scene pass"),
+             ParamSpec::choice("func", "equal", cglab::stencil_funcs(), "glStencilFunc comparison"),
+             ParamSpec::integral("ref", 1, 0, 1, "glStencilFunc reference value (1 bit)"),
+             ParamSpec::integral("mask", 1, 0, 1, "glStencilFunc mask (1 bit)"),
+             ParamSpec::choice("sfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil test failed"),
+             ParamSpec::choice("dpfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil passed, depth failed"),
+             ParamSpec::choice("dppass", "keep", cglab::stencil_ops(), "glStencilOp: stencil and depth passed"),
+             ParamSpec::toggle("depth_test", false, "glEnable(GL_DEPTH_TEST) for the scene (needs a depth buffer)"),
+             ParamSpec::number("star_radius", 0.85, 0.1, 1.0, "size of the stencil star")}};
+  }
+
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {
+    cglab::FramebufferNeeds n;
+    n.stencil_bits = 8;  // the smallest stencil any backend offers; the demo uses bit 0 only
+    n.depth_bits = p.on("depth_test") ? 24 : 0;
+    return n;
+  }
+
+  void draw(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
+    const float aspect = float(f.width) / float(f.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-aspect, aspect, -1, 1, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+
+    // Pass 1: the mask. Only the stencil buffer is written: 1 inside the star, 0 elsewhere.
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0x1);  // one bit: the lecture's two states
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0x1);
+    glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
+    draw_star(float(p.num("star_radius")));
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+    // Pass 2: the scene, drawn where glStencilFunc lets it through; glStencilOp updates the mask.
+    if (p.on("stencil_test")) {
+      glEnable(GL_STENCIL_TEST);
+    } else {
+      glDisable(GL_STENCIL_TEST);
+    }
+    glStencilFunc(GLenum(p.choice_value("func")), p.integer("ref"), GLuint(p.integer("mask")));
+    glStencilOp(GLenum(p.choice_value("sfail")), GLenum(p.choice_value("dpfail")), GLenum(p.choice_value("dppass")));
+    if (p.on("depth_test")) glEnable(GL_DEPTH_TEST);
+    draw_scene(aspect);
+    glDisable(GL_DEPTH_TEST);
+
+    if (p.text("view") == "stencil") {
+      // The stencil buffer made visible: white where bit 0 is 1, black where it is 0.
+      glClear(GL_COLOR_BUFFER_BIT);
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_EQUAL, 1, 0x1);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      glColor3f(1, 1, 1);
+      draw_fullscreen_quad(aspect);
+    }
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(~0u);
+  }
+
+  // The share of pixels whose stencil bit 0 is set, read back from the real stencil buffer.
+  cglab::Metrics metrics(const cglab::Frame& f) override {
+    std::vector<GLubyte> stencil(size_t(f.width) * f.height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, f.width, f.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+    size_t ones = 0;
+    for (GLubyte s : stencil) ones += s & 1;
+    return {{"stencil_ones_fraction", double(ones) / double(stencil.size())}};
+  }
+
+  // What asking for buffers the scene does not use costs: the same frame with stencil only,
+  // depth+stencil, depth+stencil+accumulation (where the backend has one) and 4 samples.
+  void bench(cglab::BenchRunner& runner) override {
+    const cglab::BenchSample reference = runner.measure({});
+    runner.row("framebuffer", "stencil8", reference, reference.image);
+    cglab::FramebufferNeeds depth_stencil{24, 8, 0, 0, false};
+    runner.row("framebuffer", "depth24+stencil8", runner.measure({}, &depth_stencil), reference.image);
+    cglab::FramebufferNeeds with_accum{24, 8, 16, 0, false};
+    if (runner.backend_offers(with_accum)) {
+      runner.row("framebuffer", "depth24+stencil8+accum16", runner.measure({}, &with_accum), reference.image);
+    }
+    cglab::FramebufferNeeds multisampled{24, 8, 0, 4, false};
+    if (runner.backend_offers(multisampled)) {
+      runner.row("framebuffer", "depth24+stencil8+4samples", runner.measure({}, &multisampled), reference.image);
+    }
+  }
+};
+
+}  // namespace
+
+CGLAB_DEMO(StencilMask)
