@@ -38,7 +38,8 @@ class WindowSession {
   virtual int variant() const = 0;
   virtual void select_variant(int index) = 0;
   virtual ParamValues& params() = 0;
-  virtual void params_changed() = 0;    // after the panel edited params()
+  virtual void params_changed() = 0;    // after the panel edited params(); throws UsageError
+  virtual int swap_interval() const = 0;
 };
 
 class WindowBackend : public Backend {

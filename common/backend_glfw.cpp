@@ -4,6 +4,7 @@
 //   S save a screenshot · Space pause the animation
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <GL/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
@@ -44,12 +45,13 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   }
 }
 
-// One widget per parameter; a change goes through ParamValues::set, so it is range-checked.
-void draw_panel(WindowSession& session) {
+// One widget per parameter. A change goes through ParamValues::set (range-checked) and the demo's
+// validate(); a combination the demo rejects is undone and its message shown.
+void draw_panel(WindowSession& session, std::string& rejected) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::Begin("cglab", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   const auto& variants = session.variants();
-  int current = session.variant();
+  const int current = session.variant();
   if (ImGui::BeginCombo("variant", variants[current].name.c_str())) {
     for (int i = 0; i < static_cast<int>(variants.size()); ++i) {
       if (ImGui::Selectable(variants[i].name.c_str(), i == current)) session.select_variant(i);
@@ -58,35 +60,38 @@ void draw_panel(WindowSession& session) {
   }
   ImGui::TextWrapped("%s", variants[session.variant()].meaning.c_str());
   ParamValues& params = session.params();
-  bool changed = false;
+  auto apply = [&](const std::string& name, const std::string& text) {
+    const std::string before = params.text(name);
+    try {
+      params.set(name, text);
+      session.params_changed();
+      rejected.clear();
+    } catch (const UsageError& e) {
+      params.set(name, before);
+      rejected = e.what();
+    }
+  };
   for (const ParamSpec& spec : params.specs()) {
     if (spec.is_choice) {
-      int index = params.choice_index(spec.name);
+      const int index = params.choice_index(spec.name);
       if (ImGui::BeginCombo(spec.name.c_str(), spec.choices[index].name.c_str())) {
         for (const Choice& c : spec.choices) {
-          if (ImGui::Selectable(c.name.c_str(), c.name == params.text(spec.name))) {
-            params.set(spec.name, c.name);
-            changed = true;
-          }
+          if (ImGui::Selectable(c.name.c_str(), c.name == params.text(spec.name))) apply(spec.name, c.name);
         }
         ImGui::EndCombo();
       }
     } else if (spec.integer) {
       int v = params.integer(spec.name);
-      if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max))) {
-        params.set(spec.name, std::to_string(v));
-        changed = true;
-      }
+      if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max))) apply(spec.name, std::to_string(v));
     } else {
       float v = float(params.num(spec.name));
       if (ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.min), float(spec.max))) {
-        params.set(spec.name, std::to_string(v));
-        changed = true;
+        apply(spec.name, std::to_string(v));
       }
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
   }
-  if (changed) session.params_changed();
+  if (!rejected.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", rejected.c_str());
   ImGui::TextDisabled("Esc quit  Tab next  H panel  S screenshot  Space pause");
   ImGui::End();
 }
@@ -111,11 +116,18 @@ class GlfwBackend final : public WindowBackend {
     glfwWindowHint(GLFW_ACCUM_BLUE_BITS, request.needs.accum_bits);
     glfwWindowHint(GLFW_ACCUM_ALPHA_BITS, request.needs.accum_bits);
     glfwWindowHint(GLFW_SAMPLES, request.needs.samples);
+    glfwWindowHint(GLFW_DOUBLEBUFFER, request.needs.single_buffered ? GLFW_FALSE : GLFW_TRUE);
+    glfwWindowHint(GLFW_STEREO, request.needs.stereo_if_offered ? GLFW_TRUE : GLFW_FALSE);
     window_ = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
+    if (!window_ && request.needs.stereo_if_offered) {  // no quad-buffered visual: a mono window
+      glfwWindowHint(GLFW_STEREO, GLFW_FALSE);
+      window_ = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
+    }
     if (!window_) {
       glfwTerminate();
       throw RuntimeError("window backend: cannot create the window: " + last_glfw_error);
     }
+    single_buffered_ = request.needs.single_buffered;
     glfwMakeContextCurrent(window_);
     glfwSetWindowUserPointer(window_, &keys_);
     glfwSetKeyCallback(window_, on_key);  // before ImGui, which chains to it
@@ -157,6 +169,7 @@ class GlfwBackend final : public WindowBackend {
       const double now = glfwGetTime();
       if (frames == 0 && !paused) time += now - clock;
       clock = now;
+      glfwSwapInterval(session.swap_interval());
       session.draw(time);
       if (closing || frame + 1 == frames) session.capture();
       if (keys_.screenshot) session.screenshot();
@@ -166,17 +179,23 @@ class GlfwBackend final : public WindowBackend {
         ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        draw_panel(session);
+        draw_panel(session, rejected_);
         ImGui::Render();
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
       }
-      glfwSwapBuffers(window_);
+      if (single_buffered_) {
+        glFlush();  // a single-buffered window shows what is drawn as it is drawn
+      } else {
+        glfwSwapBuffers(window_);
+      }
     }
   }
 
  private:
   GLFWwindow* window_ = nullptr;
+  bool single_buffered_ = false;
   Keys keys_;
+  std::string rejected_;  // the last panel edit the demo refused
   bool imgui_ready_ = false;
 };
 

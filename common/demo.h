@@ -57,6 +57,10 @@ class Demo {
   virtual DemoInfo info() const = 0;
   // The buffers this scene needs with these parameters.
   virtual FramebufferNeeds needs(const ParamValues& params) const = 0;
+  // Checks combinations of values that each lie in range (e.g. far > near); throws UsageError.
+  virtual void validate(const ParamValues&) const {}
+  // Window: the swap interval (0 = no VSYNC, 1 = wait for one vertical blank).
+  virtual int swap_interval(const ParamValues&) const { return 1; }
   // Once per context, before the first frame: shaders, display lists.
   virtual void init(const Frame&) {}
   // One frame. The base has set the viewport and cleared the buffers in use.

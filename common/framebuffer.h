@@ -10,6 +10,8 @@ struct FramebufferNeeds {
   int accum_bits = 0;    // bits per channel of the accumulation buffer; 0: none
   int samples = 0;       // multisample count; 0: single-sampled
   bool glsl = false;     // the scene compiles shaders (needs GL 2.0)
+  bool single_buffered = false;  // window: draw straight into the front buffer
+  bool stereo_if_offered = false;  // window: quad-buffered stereo where the display has it
 };
 
 // What the context really has, read back with glGetIntegerv after creation.
@@ -18,6 +20,8 @@ struct FramebufferGot {
   int stencil_bits = 0;
   int accum_bits = 0;
   int samples = 0;
+  bool stereo = false;
+  bool double_buffered = false;
 };
 
 }  // namespace cglab

@@ -92,6 +92,11 @@ FramebufferGot load_gl(const Backend& backend, const FramebufferNeeds& needs) {
   glGetIntegerv(GL_STENCIL_BITS, &got.stencil_bits);
   glGetIntegerv(GL_ACCUM_RED_BITS, &got.accum_bits);
   glGetIntegerv(GL_SAMPLES, &got.samples);
+  GLboolean flag = GL_FALSE;
+  glGetBooleanv(GL_STEREO, &flag);
+  got.stereo = flag == GL_TRUE;
+  glGetBooleanv(GL_DOUBLEBUFFER, &flag);
+  got.double_buffered = flag == GL_TRUE;
   check_gl_errors("while creating the context");
   if (got.depth_bits < needs.depth_bits || got.stencil_bits < needs.stencil_bits ||
       got.accum_bits < needs.accum_bits || got.samples < needs.samples) {
@@ -210,6 +215,7 @@ class Program {
     params_.reset();
     for (const auto& [name, value] : info_.variants[index].preset) params_.set(name, value);
     for (const auto& s : options_.sets) params_.set_assignment(s);
+    probe_->validate(params_);
   }
 
   std::string where() const { return info_.name + "/" + info_.variants[variant_].name; }
@@ -308,7 +314,8 @@ class Program {
     int variant() const override { return program_.variant_; }
     void select_variant(int index) override { program_.select_variant(index); }
     ParamValues& params() override { return program_.params_; }
-    void params_changed() override {}
+    void params_changed() override { program_.probe_->validate(program_.params_); }
+    int swap_interval() const override { return program_.probe_->swap_interval(program_.params_); }
 
    private:
     Program& program_;
@@ -329,6 +336,7 @@ class Program {
     BenchSample measure(const Settings& settings, const FramebufferNeeds* needs) override {
       ParamValues params = program_.params_;
       for (const auto& [name, value] : settings) params.set(name, value);
+      program_.probe_->validate(params);
       const Options& o = program_.options_;
       Scene scene(program_.factory_, program_.backend_, params, needs ? *needs : program_.probe_->needs(params),
                   o.width, o.height, o.time, program_.where());
