@@ -1,10 +1,10 @@
 # Each backend is built where its headers are found; its library is loaded at run time (dlopen),
 # so a headless render never loads GLFW or X11 and a missing library is a clear runtime error.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL IMPORTED_TARGET egl)
+
+pkg_check_modules(OSMESA IMPORTED_TARGET GLOBAL osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET GLOBAL egl)
 find_package(glfw3 3.3 QUIET)
-pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+pkg_check_modules(IMGUI IMPORTED_TARGET GLOBAL imgui)
 find_package(OpenGL COMPONENTS OpenGL)
 
 set(CGLAB_HAVE_OSMESA ${OSMESA_FOUND})

@@ -1,10 +1,3 @@
-find_package(PNG REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
-# Debian 12's OpenImageIO CMake package names /usr/include/opencv4, which exists only with
-# libopencv-dev; its pkg-config file has no such reference.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-
 # Parameters: shared by the core and the window module (whose panel edits them).
 add_library(cglab_params STATIC params.cpp)
 target_include_directories(cglab_params PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -42,5 +35,9 @@ endif()
 # Golden comparison with OpenImageIO, loaded by --compare and linked by the suite and the tests.
 add_library(cglab_compare SHARED compare.cpp)
 target_include_directories(cglab_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cglab_compare PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
+target_link_libraries(cglab_compare PUBLIC cglab_image PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 add_dependencies(cglab_core cglab_compare)
+
+# Running demo processes: used by the suite (gallery, goldens, bench) and the tests.
+add_library(cglab_process STATIC process.cpp)
+target_include_directories(cglab_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

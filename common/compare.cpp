@@ -49,30 +49,6 @@ Tolerance tolerance_for(const std::string& table_path, const std::string& demo, 
   }
 }
 
-Image read_png(const std::string& path) {
-  OIIO::ImageBuf buf(path);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
-    std::string why = buf.geterror();
-    why.erase(std::remove(why.begin(), why.end(), '\n'), why.end());
-    throw RuntimeError("cannot read " + path + ": " + (why.empty() ? "unreadable image" : why));
-  }
-  const OIIO::ImageSpec& spec = buf.spec();
-  Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.rgb.resize(static_cast<size_t>(spec.width) * spec.height * 3);
-  // Grey or RGBA files map onto RGB: channel 0 fills the missing ones, alpha is dropped.
-  const int channels = std::min(spec.nchannels, 3);
-  std::vector<std::uint8_t> all(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, all.data())) {
-    throw RuntimeError("cannot read " + path + ": " + buf.geterror());
-  }
-  for (size_t p = 0; p < static_cast<size_t>(spec.width) * spec.height; ++p) {
-    for (int c = 0; c < 3; ++c) image.rgb[p * 3 + c] = all[p * spec.nchannels + (c < channels ? c : 0)];
-  }
-  return image;
-}
-
 CompareResult compare_images(const Image& frame, const Image& golden, const Tolerance& tolerance) {
   if (frame.width != golden.width || frame.height != golden.height) {
     throw RuntimeError("golden is " + std::to_string(golden.width) + "x" + std::to_string(golden.height) +
@@ -82,21 +58,17 @@ CompareResult compare_images(const Image& frame, const Image& golden, const Tole
   // Half an LSB above the threshold so that a difference of exactly threshold_lsb passes.
   const float fail = (tolerance.threshold_lsb + 0.5f) / 255.0f;
   const float warn = 0.5f / 255.0f;  // any difference at all
+  // OIIO sets r.error whenever a pixel fails; nwarn counts every pixel over `warn`, fails included.
   const auto r = OIIO::ImageBufAlgo::compare(a, b, fail, warn, OIIO::ROI::All(), 1);
-  if (r.error) throw RuntimeError("ImageBufAlgo::compare failed");
   CompareResult result;
   result.tolerance = tolerance;
   result.max_error_lsb = std::round(r.maxerror * 255.0);
   result.mean_error_lsb = r.meanerror * 255.0;
   result.rms_error_lsb = r.rms_error * 255.0;
   result.failing_pixels = static_cast<long>(r.nfail);
-  result.differing_pixels = static_cast<long>(r.nwarn + r.nfail);
+  result.differing_pixels = static_cast<long>(r.nwarn);
   result.passed = result.failing_pixels <= tolerance.max_failing_pixels;
   return result;
-}
-
-CompareResult compare_with_golden(const Image& frame, const std::string& golden_path, const Tolerance& tolerance) {
-  return compare_images(frame, read_png(golden_path), tolerance);
 }
 
 Image amplified_difference(const Image& frame, const Image& golden, const Tolerance& tolerance) {
@@ -124,7 +96,6 @@ Image amplified_difference(const Image& frame, const Image& golden, const Tolera
 }  // namespace cglab
 
 extern "C" const cglab::CompareApi* cglab_compare_api() {
-  static const cglab::CompareApi api{cglab::tolerance_for, cglab::read_png, cglab::compare_images,
-                                     cglab::amplified_difference};
+  static const cglab::CompareApi api{cglab::tolerance_for, cglab::compare_images, cglab::amplified_difference};
   return &api;
 }

@@ -29,12 +29,7 @@ struct CompareResult {
 // else the default. Throws RuntimeError when the table is missing or malformed.
 Tolerance tolerance_for(const std::string& table_path, const std::string& demo, const std::string& variant);
 
-// Reads a PNG with OpenImageIO as 8-bit RGB. Throws RuntimeError when missing, corrupt or truncated.
-Image read_png(const std::string& path);
-
-// Compares a frame with a golden file. Throws RuntimeError when the golden cannot be read or its
-// size differs from the frame's.
-CompareResult compare_with_golden(const Image& frame, const std::string& golden_path, const Tolerance& tolerance);
+// Compares a frame with its golden. Throws RuntimeError when their sizes differ.
 CompareResult compare_images(const Image& frame, const Image& golden, const Tolerance& tolerance);
 
 // |frame - golden| amplified 32 times (1 LSB becomes visible), pixels over the threshold in red.
@@ -43,7 +38,6 @@ Image amplified_difference(const Image& frame, const Image& golden, const Tolera
 // The entry points a demo finds with dlsym in libcglab_compare.so.
 struct CompareApi {
   Tolerance (*tolerance_for)(const std::string&, const std::string&, const std::string&);
-  Image (*read_png)(const std::string&);
   CompareResult (*compare_images)(const Image&, const Image&, const Tolerance&);
   Image (*amplified_difference)(const Image&, const Image&, const Tolerance&);
 };

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "errors.h"
 
@@ -48,7 +49,57 @@ bool encode_png(const Image& image, FILE* file, std::string* error) {
   return true;
 }
 
+void record_png_error(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+
+void ignore_png_warning(png_structp, png_const_charp) {}
+
+// Decodes into `image`; on failure returns false with libpng's message in *error.
+bool decode_png(FILE* file, Image* image, std::string* error) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, record_png_error, ignore_png_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    *error = "out of memory";
+    return false;
+  }
+  std::vector<png_bytep> rows;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  png_set_gray_to_rgb(png);
+  png_read_update_info(png, info);
+  image->width = static_cast<int>(png_get_image_width(png, info));
+  image->height = static_cast<int>(png_get_image_height(png, info));
+  image->rgb.resize(static_cast<size_t>(image->width) * image->height * 3);
+  rows.resize(image->height);
+  for (int y = 0; y < image->height; ++y) rows[y] = image->pixel(0, y);
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
 }  // namespace
+
+Image read_png(const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw RuntimeError("cannot read " + path + ": " + std::strerror(errno));
+  Image image;
+  std::string error;
+  const bool ok = decode_png(file, &image, &error);
+  std::fclose(file);
+  if (!ok) throw RuntimeError("cannot read " + path + ": " + error);
+  return image;
+}
 
 void check_writable(const std::string& path, const std::string& option) {
   struct stat st {};

@@ -20,6 +20,10 @@ struct Image {
 // Throws RuntimeError with the reason when the folder is missing or not writable.
 void write_png_atomic(const Image& image, const std::string& path);
 
+// Reads a PNG as 8-bit RGB (grey and alpha are converted). Throws RuntimeError with libpng's reason
+// when the file is missing, corrupt or truncated; libpng itself prints nothing.
+Image read_png(const std::string& path);
+
 // Throws UsageError when `path` cannot be written (missing folder, no permission, a folder).
 void check_writable(const std::string& path, const std::string& option);
 

@@ -261,7 +261,7 @@ class Program {
     const Tolerance tolerance = stat(table.c_str(), &st) == 0
                                     ? api.tolerance_for(table, info_.name, info_.variants[variant_].name)
                                     : Tolerance{0, 0, "no tolerances.json beside the golden: exact match"};
-    const Image golden = api.read_png(options_.compare);
+    const Image golden = read_png(options_.compare);
     CompareResult result = api.compare_images(*frame_, golden, tolerance);
     if (!options_.diff.empty()) write_png_atomic(api.amplified_difference(*frame_, golden, tolerance), options_.diff);
     return result;

@@ -1,0 +1,54 @@
+// The 8-bit stencil buffer made visible by GL itself: one full-screen pass per stencil value v,
+// each drawn only where glStencilFunc(GL_EQUAL, v, 0xFF) lets it through, in v's colour.
+//
+// The colour ramp counts in steps away from 0 in both directions, modulo 256: 0 is black,
+// 1, 2, ... `levels` grey up to white, and 255, 254, ... (that is -1, -2, ... modulo 256) red up
+// to full red. So a count by GL_INCR shows as grey steps, and a wrap below 0 (DECR_WRAP, INVERT)
+// shows as red at once, beside values that saturated.
+#pragma once
+#include <algorithm>
+
+#include "gl.h"
+
+namespace cglab::stencil {
+
+struct Rgb {
+  float r, g, b;
+};
+
+inline Rgb ramp_colour(int value, int levels) {
+  const int steps = value < 128 ? value : value - 256;  // signed distance from 0, modulo 256
+  const float level = std::min(1.0f, float(steps < 0 ? -steps : steps) / float(levels));
+  if (steps >= 0) return {level, level, level};
+  return {level, 0.0f, 0.0f};
+}
+
+// Replaces the colour buffer by the stencil values; leaves the stencil buffer as it was.
+inline void draw_stencil_values(int levels) {
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_ALPHA_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_STENCIL_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  for (int v = 0; v <= 255; ++v) {
+    glStencilFunc(GL_EQUAL, v, 0xFF);
+    const Rgb c = ramp_colour(v, levels);
+    glColor3f(c.r, c.g, c.b);
+    glRectf(-1, -1, 1, 1);
+  }
+  glDisable(GL_STENCIL_TEST);
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+}
+
+}  // namespace cglab::stencil

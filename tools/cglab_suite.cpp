@@ -1,0 +1,290 @@
+// cglab_suite — renders every variant of every demo, each as its own process, and loads
+// OpenImageIO once for all comparisons.
+//   gallery: render on the given backends, compare with the goldens, write index.html, report.json
+//            and a summary table; exit 1 when any image differs.
+//   golden:  render on osmesa and rewrite only the goldens that are missing or fail (never in CI).
+//   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, and the cost of a
+//            render process against a bare OSMesa program into <out>/process.csv.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "errors.h"
+#include "suite.h"
+
+namespace cglab::suite {
+
+namespace {
+
+struct Entry {
+  std::string demo, variant, backend, png;
+  double render_ms = 0, process_ms = 0;
+  Check check;
+  std::string render_error;
+  bool passed() const { return render_error.empty() && check.passed(); }
+};
+
+std::string status_of(const Entry& e) {
+  if (!e.render_error.empty()) return "error";
+  if (!e.check.result) return "no golden";
+  return e.check.result->passed ? "ok" : "DIFFERS";
+}
+
+std::vector<Entry> render_all(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out) {
+  std::vector<Entry> entries;
+  for (const auto& demo : demos(paths)) {
+    const auto built = backends(paths, demo);
+    for (const auto& variant : variants(paths, demo)) {
+      for (const auto& backend : wanted) {
+        if (std::find(built.begin(), built.end(), backend) == built.end()) continue;
+        Entry e;
+        e.demo = demo;
+        e.variant = variant;
+        e.backend = backend;
+        e.png = out + "/" + backend + "/" + demo + "/" + variant + ".png";
+        try {
+          const Render r = render(paths, RenderJob{demo, variant, backend, {}, e.png});
+          e.render_ms = r.render_ms;
+          e.process_ms = r.process.wall_ms;
+          e.check = check(paths, demo, variant, e.png);
+        } catch (const RuntimeError& err) {
+          e.render_error = err.what();
+        }
+        entries.push_back(std::move(e));
+      }
+    }
+  }
+  return entries;
+}
+
+std::string relative(const std::string& path, const std::string& base) {
+  return std::filesystem::relative(path, base).string();
+}
+
+void write_text_atomic(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream f(temp);
+    f << text;
+    if (!f) throw RuntimeError("cannot write " + path);
+  }
+  std::filesystem::rename(temp, path);
+}
+
+void write_html(const std::vector<Entry>& entries, const Paths& paths, const std::string& out) {
+  std::vector<const Entry*> order;
+  for (const auto& e : entries) order.push_back(&e);
+  std::stable_partition(order.begin(), order.end(), [](const Entry* e) { return !e->passed(); });
+  std::ostringstream h;
+  h << "<!doctype html><meta charset=utf-8><title>cglab gallery</title><style>"
+       "body{font-family:sans-serif}td{padding:4px;vertical-align:top}img{width:256px;image-rendering:pixelated}"
+       ".bad{background:#fdd}.ok{background:#efe}</style><h1>cglab gallery</h1><p>Failures first. "
+       "Columns: golden, this render, amplified difference (x32, red = over the tolerance).</p><table>";
+  for (const Entry* e : order) {
+    const std::string golden = golden_path(paths, e->demo, e->variant);
+    const std::string stem = e->png.substr(0, e->png.size() - 4);
+    h << "<tr class=" << (e->passed() ? "ok" : "bad") << "><td><b>" << e->demo << "</b><br>" << e->variant << "<br>"
+      << e->backend << "<br>" << status_of(*e);
+    if (e->check.result) {
+      h << "<br>max " << e->check.result->max_error_lsb << " LSB<br>" << e->check.result->failing_pixels
+        << " px over " << e->check.result->tolerance.threshold_lsb << " LSB<br>" << e->check.result->differing_pixels
+        << " px differ";
+    }
+    h << "<br>render " << std::fixed << std::setprecision(1) << e->render_ms << " ms";
+    if (!e->check.problem.empty()) h << "<br>" << e->check.problem;
+    if (!e->render_error.empty()) h << "<br>" << e->render_error;
+    h << "</td><td><img src=\"" << relative(golden, out) << "\"></td><td><img src=\"" << relative(e->png, out)
+      << "\"></td>";
+    if (!e->passed() && std::filesystem::exists(stem + ".diff.png")) {
+      h << "<td><img src=\"" << relative(stem + ".diff.png", out) << "\"></td>";
+    }
+    h << "</tr>";
+  }
+  h << "</table>";
+  write_text_atomic(out + "/index.html", h.str());
+}
+
+void write_report(const std::vector<Entry>& entries, const std::string& out) {
+  nlohmann::json report = nlohmann::json::array();
+  for (const auto& e : entries) {
+    nlohmann::json j = {{"demo", e.demo}, {"variant", e.variant}, {"backend", e.backend}, {"status", status_of(e)},
+                        {"passed", e.passed()}, {"render_ms", e.render_ms}, {"process_ms", e.process_ms},
+                        {"image", e.png}};
+    if (e.check.result) {
+      j["max_error_lsb"] = e.check.result->max_error_lsb;
+      j["failing_pixels"] = e.check.result->failing_pixels;
+      j["differing_pixels"] = e.check.result->differing_pixels;
+      j["threshold_lsb"] = e.check.result->tolerance.threshold_lsb;
+      j["max_failing_pixels"] = e.check.result->tolerance.max_failing_pixels;
+    }
+    if (!e.check.problem.empty()) j["problem"] = e.check.problem;
+    if (!e.render_error.empty()) j["error"] = e.render_error;
+    report.push_back(j);
+  }
+  write_text_atomic(out + "/report.json", report.dump(1) + "\n");
+}
+
+void print_summary(const std::vector<Entry>& entries, const std::vector<std::string>& wanted) {
+  std::cout << std::left << std::setw(20) << "demo" << std::setw(28) << "variant";
+  for (const auto& b : wanted) std::cout << std::setw(26) << b;
+  std::cout << "\n";
+  for (size_t i = 0; i < entries.size();) {
+    const Entry& first = entries[i];
+    std::cout << std::setw(20) << first.demo << std::setw(28) << first.variant;
+    for (const auto& b : wanted) {
+      std::ostringstream cell;
+      if (i < entries.size() && entries[i].demo == first.demo && entries[i].variant == first.variant &&
+          entries[i].backend == b) {
+        const Entry& e = entries[i++];
+        cell << status_of(e);
+        if (e.check.result) cell << " max " << e.check.result->max_error_lsb;
+        cell << " " << std::fixed << std::setprecision(1) << e.render_ms << "ms";
+      } else {
+        cell << "-";
+      }
+      std::cout << std::setw(26) << cell.str();
+    }
+    std::cout << "\n";
+  }
+  const long failed = std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return !e.passed(); });
+  std::cout << "gallery: " << entries.size() - failed << " passed, " << failed << " failed\n";
+}
+
+int gallery(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out) {
+  make_folders(out);
+  const auto entries = render_all(paths, wanted, out);
+  write_html(entries, paths, out);
+  write_report(entries, out);
+  print_summary(entries, wanted);
+  std::cout << "wrote " << out << "/index.html and " << out << "/report.json\n";
+  return std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.passed(); }) ? 0 : 1;
+}
+
+int golden(const Paths& paths, const std::string& out) {
+  if (std::getenv("CI")) {
+    std::cerr << "cglab_suite: golden: refusing to rewrite goldens in CI\n";
+    return 2;
+  }
+  int written = 0, errors = 0;
+  for (const Entry& e : render_all(paths, {"osmesa"}, out)) {
+    if (!e.render_error.empty()) {
+      std::cerr << e.demo << "/" << e.variant << ": " << e.render_error << "\n";
+      ++errors;
+      continue;
+    }
+    if (e.check.passed()) continue;
+    const std::string target = golden_path(paths, e.demo, e.variant);
+    make_folders(std::filesystem::path(target).parent_path().string());
+    write_png_atomic(read_png(e.png), target);
+    std::cout << (e.check.result ? "rewrote " : "added ") << target
+              << (e.check.result ? " (max " + std::to_string(int(e.check.result->max_error_lsb)) + " LSB, " +
+                                       std::to_string(e.check.result->failing_pixels) + " px over tolerance)"
+                                 : "")
+              << "\n";
+    ++written;
+  }
+  std::cout << "golden: " << written << " written; review them with git diff before committing\n";
+  return errors ? 1 : 0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int bench(const Paths& paths, const std::string& bare_osmesa, const std::string& out, int runs) {
+  make_folders(out);
+  for (const auto& demo : demos(paths)) {
+    std::ostringstream csv;
+    bool header = false;
+    for (const auto& backend : backends(paths, demo)) {
+      if (backend == "window") continue;
+      const ProcessResult r = run_process({paths.bin_dir + "/" + demo, "--backend", backend, "--bench", "--size",
+                                           std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize)});
+      if (r.exit_code != 0) throw RuntimeError(demo + " --bench on " + backend + " failed: " + r.err);
+      std::istringstream rows(r.out);
+      std::string line;
+      std::getline(rows, line);
+      if (!header) csv << line << "\n";
+      header = true;
+      while (std::getline(rows, line)) csv << line << "\n";
+    }
+    write_text_atomic(out + "/" + demo + ".csv", csv.str());
+    std::cout << "== " << demo << "\n" << csv.str();
+  }
+  // The cost of one headless render process, start to PNG written, against the bare baseline.
+  const std::string png = out + "/process.png", size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
+  const std::string demo = paths.bin_dir + "/" + demos(paths).front();
+  std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"bare_osmesa", {bare_osmesa, png + ".raw"}},
+      {"osmesa", {demo, "--backend", "osmesa", "--size", size, "--out", png}},
+      {"egl", {demo, "--backend", "egl", "--size", size, "--out", png}}};
+  std::ostringstream csv;
+  csv << "program,runs,median_ms,min_ms,ratio_to_bare\n";
+  double bare = 0;
+  for (const auto& [name, argv] : commands) {
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+      const ProcessResult r = run_process(argv);
+      if (r.exit_code != 0) throw RuntimeError(name + " failed: " + r.err);
+      ms.push_back(r.wall_ms);
+    }
+    const double m = median(ms);
+    if (name == "bare_osmesa") bare = m;
+    csv << name << "," << runs << "," << m << "," << *std::min_element(ms.begin(), ms.end()) << "," << m / bare
+        << "\n";
+  }
+  std::filesystem::remove(png);
+  std::filesystem::remove(png + ".raw");
+  write_text_atomic(out + "/process.csv", csv.str());
+  std::cout << "== render process (" << demos(paths).front() << ", " << size << ")\n" << csv.str();
+  return 0;
+}
+
+}  // namespace
+
+}  // namespace cglab::suite
+
+int main(int argc, char** argv) {
+  using namespace cglab::suite;
+  CLI::App app("cglab_suite — gallery, goldens and benchmarks for every demo");
+  Paths paths;
+  std::string out;
+  app.add_option("--bin", paths.bin_dir, "folder of the demo executables")->required();
+  app.add_option("--demos", paths.demo_list, "demo list written by CMake (build/demos.txt)")->required();
+  app.add_option("--golden", paths.golden_dir, "golden folder")->required();
+  app.add_option("--out", out, "output folder")->required();
+  app.require_subcommand(1);
+  std::vector<std::string> backends_wanted = {"osmesa", "egl"};
+  auto* gallery_cmd = app.add_subcommand("gallery", "render, compare, write index.html and report.json");
+  gallery_cmd->add_option("--backends", backends_wanted, "backends to render on")->delimiter(',');
+  app.add_subcommand("golden", "rewrite only failing or missing goldens (osmesa renders)");
+  std::string bare;
+  int runs = 21;
+  auto* bench_cmd = app.add_subcommand("bench", "every demo's --bench, and the render-process cost");
+  bench_cmd->add_option("--bare-osmesa", bare, "the bare OSMesa baseline program")->required();
+  bench_cmd->add_option("--runs", runs, "process runs per program")->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "cglab_suite: usage: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, out);
+    if (bench_cmd->parsed()) return bench(paths, bare, out, runs);
+    return golden(paths, out);
+  } catch (const std::exception& e) {
+    std::cerr << "cglab_suite: error: " << e.what() << "\n";
+    return 1;
+  }
+}
