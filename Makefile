@@ -1,0 +1,36 @@
+# Thin wrapper around CMake and the suite. The two commands a new user needs:
+#   make gallery   render every variant of every demo on osmesa and egl, compare with the goldens,
+#                  write out/gallery/index.html and report.json, print a summary table
+#   make test      the same set-up, then ctest (labels unit, cli, golden, window)
+BUILD ?= build
+JOBS ?= $(shell nproc)
+SUITE = $(BUILD)/bin/cglab_suite --bin $(BUILD)/bin --demos $(BUILD)/demos.txt --golden golden
+
+.PHONY: all deps configure build test gallery golden bench clean
+
+all: build
+
+deps:
+	@sh cmake/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+gallery: build
+	$(SUITE) --out out/gallery gallery --backends osmesa,egl
+
+# Rewrites only missing or failing goldens from osmesa renders; review with git diff. Never in CI.
+golden: build
+	$(SUITE) --out out/golden golden
+
+bench: build
+	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa
+
+clean:
+	rm -rf $(BUILD) out
