@@ -36,7 +36,7 @@ class WindowSession {
   virtual void screenshot() = 0;        // writes the frame just drawn to a numbered PNG
   virtual const std::vector<Variant>& variants() const = 0;
   virtual int variant() const = 0;
-  virtual void select_variant(int index) = 0;
+  virtual void select_variant(int index) = 0;  // throws UsageError (and keeps the old one)
   virtual ParamValues& params() = 0;
   virtual void params_changed() = 0;    // after the panel edited params(); throws UsageError
   virtual int swap_interval() const = 0;

@@ -1,6 +1,6 @@
 // Window backend: a GLFW window with the framebuffer the scene needs, a Dear ImGui panel (OpenGL2
 // backend) to change the variant and parameters live, and keys. Built as lib/libcglab_window.so.
-//   Esc quit · Tab / Right next variant · Left previous variant · H hide the panel
+//   Esc quit · Right / N next variant · Left / P previous variant · H hide the panel
 //   S save a screenshot · Space pause the animation
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -35,13 +35,24 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   auto* keys = static_cast<Keys*>(glfwGetWindowUserPointer(window));
   switch (key) {
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    case GLFW_KEY_TAB:
+    case GLFW_KEY_N:
     case GLFW_KEY_RIGHT: keys->variant_step = 1; break;
+    case GLFW_KEY_P:
     case GLFW_KEY_LEFT: keys->variant_step = -1; break;
     case GLFW_KEY_S: keys->screenshot = true; break;
     case GLFW_KEY_H: keys->toggle_panel = true; break;
     case GLFW_KEY_SPACE: keys->toggle_pause = true; break;
     default: break;
+  }
+}
+
+// A variant whose buffers this window lacks is refused; the message shows in the panel.
+void select_variant(WindowSession& session, int index, std::string& rejected) {
+  try {
+    session.select_variant(index);
+    rejected.clear();
+  } catch (const UsageError& e) {
+    rejected = e.what();
   }
 }
 
@@ -54,7 +65,7 @@ void draw_panel(WindowSession& session, std::string& rejected) {
   const int current = session.variant();
   if (ImGui::BeginCombo("variant", variants[current].name.c_str())) {
     for (int i = 0; i < static_cast<int>(variants.size()); ++i) {
-      if (ImGui::Selectable(variants[i].name.c_str(), i == current)) session.select_variant(i);
+      if (ImGui::Selectable(variants[i].name.c_str(), i == current)) select_variant(session, i, rejected);
     }
     ImGui::EndCombo();
   }
@@ -92,7 +103,7 @@ void draw_panel(WindowSession& session, std::string& rejected) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
   }
   if (!rejected.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", rejected.c_str());
-  ImGui::TextDisabled("Esc quit  Tab next  H panel  S screenshot  Space pause");
+  ImGui::TextDisabled("Esc quit  N/P variant  H panel  S screenshot  Space pause");
   ImGui::End();
 }
 
@@ -162,7 +173,7 @@ class GlfwBackend final : public WindowBackend {
       const bool closing = glfwWindowShouldClose(window_);
       if (keys_.variant_step != 0) {
         const int n = static_cast<int>(session.variants().size());
-        session.select_variant((session.variant() + keys_.variant_step + n) % n);
+        select_variant(session, (session.variant() + keys_.variant_step + n) % n, rejected_);
       }
       if (keys_.toggle_panel) panel = !panel;
       if (keys_.toggle_pause) paused = !paused;

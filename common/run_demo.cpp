@@ -312,12 +312,36 @@ class Program {
     }
     const std::vector<Variant>& variants() const override { return program_.info_.variants; }
     int variant() const override { return program_.variant_; }
-    void select_variant(int index) override { program_.select_variant(index); }
+    void select_variant(int index) override {
+      const int old_variant = program_.variant_;
+      const ParamValues old_params = program_.params_;
+      try {
+        program_.select_variant(index);
+        check_fits();
+      } catch (const UsageError&) {
+        program_.variant_ = old_variant;
+        program_.params_ = old_params;
+        throw;
+      }
+    }
     ParamValues& params() override { return program_.params_; }
-    void params_changed() override { program_.probe_->validate(program_.params_); }
+    void params_changed() override {
+      program_.probe_->validate(program_.params_);
+      check_fits();
+    }
     int swap_interval() const override { return program_.probe_->swap_interval(program_.params_); }
 
    private:
+    // A window keeps the buffers it was created with; a change that needs more is refused.
+    void check_fits() const {
+      const FramebufferNeeds n = program_.probe_->needs(program_.params_);
+      const FramebufferGot& got = scene_.framebuffer();
+      if (n.depth_bits > got.depth_bits || n.stencil_bits > got.stencil_bits || n.accum_bits > got.accum_bits ||
+          n.samples > got.samples) {
+        throw UsageError("this needs buffers the window was not created with; restart with --variant/--set");
+      }
+    }
+
     Program& program_;
     Scene& scene_;
     int shots_ = 0;
@@ -390,7 +414,7 @@ class Program {
 };
 
 const char* kControls =
-    "\nWindow controls: Esc quit, Tab/Right next variant, Left previous variant, H show/hide the\n"
+    "\nWindow controls: Esc quit, Right/N next variant, Left/P previous variant, H show/hide the\n"
     "parameter panel, S save a screenshot (<demo>-<variant>-N.png), Space pause the animation.\n"
     "Exit codes: 0 ok, 1 comparison failed or runtime error, 2 usage error.\n";
 
