@@ -75,7 +75,9 @@ glm::dvec4 evaluate(const LightingState& state, const SurfacePoint& point) {
     double spot = 1;
     if (light.spot_cutoff != 180) {
       const double cos_angle = glm::dot(-l, safe_normalize(light.spot_direction));
-      spot = cos_angle >= std::cos(light.spot_cutoff * kPi / 180) ? power(cos_angle, light.spot_exponent) : 0;
+      // cos 90 degrees is 0 exactly here (std::cos gives 6e-17): the hemisphere includes its rim.
+      const double cos_cutoff = light.spot_cutoff == 90 ? 0.0 : std::cos(light.spot_cutoff * kPi / 180);
+      spot = cos_angle >= cos_cutoff ? power(cos_angle, light.spot_exponent) : 0;
     }
     const double n_dot_l = glm::dot(n, l);
     glm::dvec4 term = m.ambient * light.ambient + std::max(n_dot_l, 0.0) * m.diffuse * light.diffuse;

@@ -1,0 +1,54 @@
+#include "lighting_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gl.h"
+
+namespace cglab {
+
+ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
+                                      const std::vector<SphereProbe>& spheres, double inner_fraction) {
+  ReferenceError error;
+  double sum_squares = 0;
+  for (int py = 0; py < frame.height; ++py) {
+    for (int px = 0; px < frame.width; ++px) {
+      const double x = view.left + (px + 0.5) / frame.width * (view.right - view.left);
+      const double y = view.top - (py + 0.5) / frame.height * (view.top - view.bottom);
+      for (const SphereProbe& sphere : spheres) {
+        const glm::dvec2 offset = glm::dvec2(x, y) - glm::dvec2(sphere.centre);
+        const double r = sphere.radius;
+        if (glm::length(offset) > inner_fraction * r) continue;
+        const glm::dvec3 normal(offset / r, std::sqrt(std::max(0.0, 1 - glm::dot(offset, offset) / (r * r))));
+        const glm::dvec4 expected = lighting::evaluate(sphere.state, {sphere.centre + r * normal, normal, true});
+        const std::uint8_t* got = frame.pixel(px, py);
+        for (int c = 0; c < 3; ++c) {
+          const double difference = std::abs(got[c] - expected[c] * 255);
+          error.max_lsb = std::max(error.max_lsb, difference);
+          sum_squares += difference * difference;
+        }
+        ++error.pixels;
+        break;
+      }
+    }
+  }
+  error.rms_lsb = error.pixels ? std::sqrt(sum_squares / (3.0 * double(error.pixels))) : 0;
+  return error;
+}
+
+Image read_color_buffer(int width, int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(size_t(width) * height * 3);
+  std::vector<std::uint8_t> bottom_up(image.rgb.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  const size_t row = size_t(width) * 3;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
+  }
+  return image;
+}
+
+}  // namespace cglab

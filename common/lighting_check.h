@@ -1,0 +1,39 @@
+// A rendered frame against the reference: the demos draw spheres under an orthographic view, so
+// each pixel's eye-coordinate position and normal on the sphere are known exactly. The reference
+// (lighting_model.h) evaluated there is what per-pixel lighting of a perfect sphere would give;
+// the difference shows what Gouraud shading and coarse tessellation lose.
+#pragma once
+#include <vector>
+
+#include "image.h"
+#include "lighting_model.h"
+
+namespace cglab {
+
+// glOrtho's left, right, bottom, top; the eye looks down -z from the origin.
+struct OrthoView {
+  double left, right, bottom, top;
+};
+
+// A sphere as drawn: centre and radius in eye coordinates, the lighting state it was drawn with.
+struct SphereProbe {
+  glm::dvec3 centre;
+  double radius;
+  lighting::LightingState state;
+};
+
+struct ReferenceError {
+  double max_lsb = 0;  // largest channel difference, in 1/255 steps
+  double rms_lsb = 0;
+  long pixels = 0;     // pixels compared
+};
+
+// Compares the pixels whose centre lies within `inner_fraction` of a sphere's radius from its
+// centre (away from the polygonal silhouette) with the reference at the sphere point they show.
+ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
+                                      const std::vector<SphereProbe>& spheres, double inner_fraction);
+
+// The current colour buffer, rows top to bottom.
+Image read_color_buffer(int width, int height);
+
+}  // namespace cglab

@@ -1,0 +1,28 @@
+// Geometry with vertex normals for the lighting demos: a tessellated unit sphere (optionally cut
+// open) and a tessellated square. The tessellation is the demos' quality knob: fixed-function GL
+// lights per vertex (Gouraud), so a coarse mesh shows its facets in the highlights.
+#pragma once
+#include <vector>
+
+#include "gl.h"
+
+namespace cglab {
+
+// Triangles (GL_TRIANGLES), counter-clockwise seen from the side the normals point to.
+struct Mesh {
+  std::vector<GLfloat> positions;  // x y z per vertex
+  std::vector<GLfloat> normals;    // unit, x y z per vertex
+};
+
+// The unit sphere around the origin, its poles on the y axis: `slices` around, `stacks` from pole
+// to pole. `open_degrees` > 0 leaves out the cap within that angle of the +y pole (an open bowl
+// whose inside shows the back faces).
+Mesh sphere_mesh(int slices, int stacks, double open_degrees = 0);
+
+// The square [-1,1]^2 in the plane z = 0, normal +z, `cells` x `cells` quads.
+Mesh square_mesh(int cells);
+
+// Draws the mesh through client-side vertex and normal arrays.
+void draw_mesh(const Mesh& mesh);
+
+}  // namespace cglab
