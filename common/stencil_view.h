@@ -2,11 +2,12 @@
 // each drawn only where glStencilFunc(GL_EQUAL, v, 0xFF) lets it through, in v's colour.
 //
 // The colour ramp counts in steps away from 0 in both directions, modulo 256: 0 is black,
-// 1, 2, ... `levels` grey up to white, and 255, 254, ... (that is -1, -2, ... modulo 256) red up
-// to full red. So a count by GL_INCR shows as grey steps, and a wrap below 0 (DECR_WRAP, INVERT)
-// shows as red at once, beside values that saturated.
+// 1, 2, ... `levels` grey from dark up to white, and 255, 254, ... (that is -1, -2, ... modulo
+// 256) red from dark up to full red. So a count by GL_INCR shows as grey steps, and a wrap below
+// 0 (DECR_WRAP, INVERT) shows as red at once, beside values that saturated.
 #pragma once
 #include <algorithm>
+#include <cstdlib>
 
 #include "gl.h"
 
@@ -18,8 +19,10 @@ struct Rgb {
 
 inline Rgb ramp_colour(int value, int levels) {
   const int steps = value < 128 ? value : value - 256;  // signed distance from 0, modulo 256
-  const float level = std::min(1.0f, float(steps < 0 ? -steps : steps) / float(levels));
-  if (steps >= 0) return {level, level, level};
+  if (steps == 0) return {0, 0, 0};
+  // The darkest step is a quarter bright, so 1 and 255 never pass for 0.
+  const float level = 0.25f + 0.75f * std::min(1.0f, float(std::abs(steps)) / float(levels));
+  if (steps > 0) return {level, level, level};
   return {level, 0.0f, 0.0f};
 }
 
