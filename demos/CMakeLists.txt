@@ -3,5 +3,6 @@ cglab_add_demo(stencil_mask)
 cglab_add_demo(stencil_ops)
 cglab_add_demo(fragment_tests)
 cglab_add_demo(depth_buffer)
+cglab_add_demo(zfighting)
 
 cglab_write_demo_list()
