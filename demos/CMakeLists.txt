@@ -5,5 +5,6 @@ cglab_add_demo(fragment_tests)
 cglab_add_demo(depth_buffer)
 cglab_add_demo(zfighting)
 cglab_add_demo(hidden_line)
+cglab_add_demo(double_buffer)
 
 cglab_write_demo_list()
