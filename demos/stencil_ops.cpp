@@ -116,8 +116,8 @@ class StencilOps final : public cglab::Demo {
     }
 
     if (p.on("occluder")) {
-      // Nearer than the shapes (glOrtho looks down -z) and outside the stencil test: it only
-      // fills the depth buffer, so the shapes' fragments behind it fail the depth test.
+      // Nearer than the shapes (glOrtho looks down -z), drawn before the stencil test is on, so
+      // it leaves the stencil values alone; the shapes' fragments behind it fail the depth test.
       glEnable(GL_DEPTH_TEST);
       glDepthFunc(GL_LESS);
       glColor3f(0.15f, 0.20f, 0.45f);

@@ -53,11 +53,11 @@ double read_depth(int x, int y) {
 // One step of the buffer, plus the float rounding of the interpolated depth.
 double tolerance(int bits) { return 1.0 / (std::ldexp(1.0, bits) - 1) + std::ldexp(1.0, -23); }
 
-class DepthBits : public ::testing::TestWithParam<int> {};
+class DepthBufferBits : public ::testing::TestWithParam<int> {};
 
 // Planes facing the eye, one per column band, at distances from just beyond near to just
 // before far: the depth read back is the formula's z_w.
-TEST_P(DepthBits, PlanesFacingTheEyeStoreTheFormulasWindowDepth) {
+TEST_P(DepthBufferBits, PlanesFacingTheEyeStoreTheFormulasWindowDepth) {
   const int bits = GetParam();
   auto ctx = context_with_depth(bits);
   if (!ctx) GTEST_SKIP() << "this backend has no " << bits << "-bit depth buffer";
@@ -92,7 +92,7 @@ TEST_P(DepthBits, PlanesFacingTheEyeStoreTheFormulasWindowDepth) {
 
 // A floor one unit below the eye: each pixel's depth is the formula's z_w at the eye-space z
 // where that pixel's ray meets the floor (z interpolated per pixel, as the lecture says).
-TEST_P(DepthBits, TiltedFloorStoresTheWindowDepthOfEachPixelsRay) {
+TEST_P(DepthBufferBits, TiltedFloorStoresTheWindowDepthOfEachPixelsRay) {
   const int bits = GetParam();
   auto ctx = context_with_depth(bits);
   if (!ctx) GTEST_SKIP() << "this backend has no " << bits << "-bit depth buffer";
@@ -117,7 +117,7 @@ TEST_P(DepthBits, TiltedFloorStoresTheWindowDepthOfEachPixelsRay) {
 
 // Linearised back from the buffer, the distance is right within what one depth step spans
 // there: d^2 (f-n) / (f n) per unit of z_w.
-TEST_P(DepthBits, EyeDistanceRecoversThePlaneDistanceWithinOneDepthStep) {
+TEST_P(DepthBufferBits, EyeDistanceRecoversThePlaneDistanceWithinOneDepthStep) {
   const int bits = GetParam();
   auto ctx = context_with_depth(bits);
   if (!ctx) GTEST_SKIP() << "this backend has no " << bits << "-bit depth buffer";
@@ -136,7 +136,7 @@ TEST_P(DepthBits, EyeDistanceRecoversThePlaneDistanceWithinOneDepthStep) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Bits, DepthBits, ::testing::Values(16, 24, 32),
+INSTANTIATE_TEST_SUITE_P(Bits, DepthBufferBits, ::testing::Values(16, 24, 32),
                          [](const ::testing::TestParamInfo<int>& info) { return std::to_string(info.param) + "bit"; });
 
 TEST(DepthProjection, FormulaMapsNearToZeroFarToOneAndIsInvertedByEyeDistance) {
