@@ -81,32 +81,6 @@ const CompareApi& compare_api() {
   return *api;
 }
 
-// Loads GL through the backend and reads back what the context really has.
-FramebufferGot load_gl(const Backend& backend, const FramebufferNeeds& needs) {
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(backend.proc_loader()))) {
-    throw RuntimeError("glad could not load OpenGL through the backend");
-  }
-  if (needs.glsl && !GLAD_GL_VERSION_2_0) throw RuntimeError("this scene needs GLSL (OpenGL 2.0)");
-  FramebufferGot got;
-  glGetIntegerv(GL_DEPTH_BITS, &got.depth_bits);
-  glGetIntegerv(GL_STENCIL_BITS, &got.stencil_bits);
-  glGetIntegerv(GL_ACCUM_RED_BITS, &got.accum_bits);
-  glGetIntegerv(GL_SAMPLES, &got.samples);
-  GLboolean flag = GL_FALSE;
-  glGetBooleanv(GL_STEREO, &flag);
-  got.stereo = flag == GL_TRUE;
-  glGetBooleanv(GL_DOUBLEBUFFER, &flag);
-  got.double_buffered = flag == GL_TRUE;
-  check_gl_errors("while creating the context");
-  if (got.depth_bits < needs.depth_bits || got.stencil_bits < needs.stencil_bits ||
-      got.accum_bits < needs.accum_bits || got.samples < needs.samples) {
-    throw RuntimeError("the context lacks a buffer the scene needs (got depth " + std::to_string(got.depth_bits) +
-                       ", stencil " + std::to_string(got.stencil_bits) + ", accum " + std::to_string(got.accum_bits) +
-                       ", samples " + std::to_string(got.samples) + ")");
-  }
-  return got;
-}
-
 Image read_frame(int width, int height) {
   Image image;
   image.width = width;
@@ -379,7 +353,8 @@ class Program {
     }
     bool backend_offers(const FramebufferNeeds& needs) override {
       try {
-        create_backend(program_.backend_, ContextRequest{1, 1, needs, program_.where()});
+        const auto backend = create_backend(program_.backend_, ContextRequest{1, 1, needs, program_.where()});
+        load_gl(*backend, needs);  // throws when the context has fewer bits than asked for
         return true;
       } catch (const RuntimeError&) {
         return false;

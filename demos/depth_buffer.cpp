@@ -186,23 +186,17 @@ class DepthBuffer final : public cglab::Demo {
     return m;
   }
 
-  // The frame with each depth buffer the backend offers, against the deepest one. OSMesa accepts
-  // a 32-bit request but makes 24 bits, which the base then refuses; so a refused context counts
-  // as not offered too.
+  // The frame with each depth buffer the backend offers, against the deepest one. (OSMesa accepts
+  // a 32-bit request but makes 24 bits: backend_offers says no.)
   void bench(cglab::BenchRunner& runner) override {
     std::optional<cglab::BenchSample> reference;
     for (int bits : {32, 24, 16}) {
       cglab::FramebufferNeeds n;
       n.depth_bits = bits;
       if (!runner.backend_offers(n)) continue;
-      std::optional<cglab::BenchSample> sample;
-      try {
-        sample = runner.measure({{"depth_bits", std::to_string(bits)}});
-      } catch (const cglab::RuntimeError&) {
-        continue;
-      }
+      const cglab::BenchSample sample = runner.measure({{"depth_bits", std::to_string(bits)}});
       if (!reference) reference = sample;
-      runner.row("depth_bits", std::to_string(bits), *sample, reference->image);
+      runner.row("depth_bits", std::to_string(bits), sample, reference->image);
     }
   }
 };

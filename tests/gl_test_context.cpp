@@ -6,16 +6,20 @@ namespace cglab::testing {
 
 GLTestContext::GLTestContext(int width, int height, const FramebufferNeeds& needs)
     : width_(width), height_(height) {
+  std::string reasons;
   for (const auto& name : built_backends()) {
     if (!is_headless(name)) continue;
-    backend_ = create_backend(name, ContextRequest{width, height, needs, "test"});
-    if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(backend_->proc_loader()))) {
-      throw RuntimeError("glad could not load GL");
+    try {
+      backend_ = create_backend(name, ContextRequest{width, height, needs, "test"});
+      load_gl(*backend_, needs);
+      glViewport(0, 0, width, height);
+      return;
+    } catch (const RuntimeError& e) {
+      backend_.reset();
+      reasons += std::string(reasons.empty() ? "" : "; ") + e.what();
     }
-    glViewport(0, 0, width, height);
-    return;
   }
-  throw RuntimeError("no headless backend");
+  throw RuntimeError("no headless backend has this framebuffer: " + reasons);
 }
 
 }  // namespace cglab::testing
