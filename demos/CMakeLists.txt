@@ -6,5 +6,6 @@ cglab_add_demo(depth_buffer)
 cglab_add_demo(zfighting)
 cglab_add_demo(hidden_line)
 cglab_add_demo(double_buffer)
+cglab_add_demo(stereo)
 
 cglab_write_demo_list()
