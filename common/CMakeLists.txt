@@ -9,7 +9,8 @@ add_library(cglab_image STATIC image.cpp)
 target_link_libraries(cglab_image PUBLIC cglab_params PNG::PNG)
 
 add_library(cglab_core STATIC run_demo.cpp backends.cpp gl.cpp gl_choices.cpp
-            lighting_model.cpp lighting_gl.cpp lighting_check.cpp lit_geometry.cpp shader.cpp phong_shader.cpp)
+            lighting_model.cpp lighting_gl.cpp lighting_check.cpp lit_geometry.cpp shader.cpp phong_shader.cpp
+            lighting_demo.cpp)
 # Where load_program finds shaders unless $CGLAB_SHADER_DIR names another folder.
 target_compile_definitions(cglab_core PRIVATE CGLAB_DEFAULT_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(cglab_core PUBLIC cglab_image glad ${CMAKE_DL_LIBS}

@@ -7,6 +7,11 @@
 
 namespace cglab {
 
+namespace {
+// Closer than this to the terminator or a spot's edge, a normal a tenth of a degree off flips a step.
+constexpr double kDiscontinuityMargin = 0.02;
+}  // namespace
+
 ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
                                       const std::vector<SphereProbe>& spheres, double inner_fraction) {
   ReferenceError error;
@@ -20,7 +25,9 @@ ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
         const double r = sphere.radius;
         if (glm::length(offset) > inner_fraction * r) continue;
         const glm::dvec3 normal(offset / r, std::sqrt(std::max(0.0, 1 - glm::dot(offset, offset) / (r * r))));
-        const glm::dvec4 expected = lighting::evaluate(sphere.state, {sphere.centre + r * normal, normal, true});
+        const lighting::SurfacePoint point{sphere.centre + r * normal, normal, true};
+        if (lighting::discontinuity_distance(sphere.state, point) < kDiscontinuityMargin) break;
+        const glm::dvec4 expected = lighting::evaluate(sphere.state, point);
         const std::uint8_t* got = frame.pixel(px, py);
         for (int c = 0; c < 3; ++c) {
           const double difference = std::abs(got[c] - expected[c] * 255);

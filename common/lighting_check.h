@@ -30,6 +30,9 @@ struct ReferenceError {
 
 // Compares the pixels whose centre lies within `inner_fraction` of a sphere's radius from its
 // centre (away from the polygonal silhouette) with the reference at the sphere point they show.
+// Pixels within 0.02 of a step of the equation are left out too (lighting::discontinuity_distance:
+// the terminator, where f_i switches a highlight off, and a spot's edge): there the tessellated
+// sphere's normals place the step a pixel earlier or later.
 ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
                                       const std::vector<SphereProbe>& spheres, double inner_fraction);
 

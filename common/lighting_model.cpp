@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cglab::lighting {
 
@@ -32,6 +33,15 @@ double specular_base(SpecularTerm term, const glm::dvec3& n, const glm::dvec3& l
   return glm::dot(r, e);
 }
 
+// l: the unit vector from V to a positional light (P/w - V), or a directional light's direction.
+glm::dvec3 direction_to_light(const Light& light, const glm::dvec3& V) {
+  if (light.position.w == 0) return safe_normalize(glm::dvec3(light.position));
+  return safe_normalize(glm::dvec3(light.position) / light.position.w - V);
+}
+
+// cos 90 degrees is 0 exactly here (std::cos gives 6e-17): the hemisphere includes its rim.
+double cos_cutoff(double degrees) { return degrees == 90 ? 0.0 : std::cos(degrees * kPi / 180); }
+
 }  // namespace
 
 Light default_light(int index) {
@@ -60,24 +70,18 @@ glm::dvec4 evaluate(const LightingState& state, const SurfacePoint& point) {
   glm::dvec4 colour = m.emission + m.ambient * state.model.ambient;
   for (const Light& light : state.lights) {
     if (!light.enabled) continue;
-    glm::dvec3 l;
+    const glm::dvec3 l = direction_to_light(light, V);
     double attenuation = 1;
     if (light.position.w != 0) {
-      const glm::dvec3 VP = glm::dvec3(light.position) / light.position.w - V;
-      const double d = safe_length(VP);
+      const double d = safe_length(glm::dvec3(light.position) / light.position.w - V);
       const double denominator =
           light.constant_attenuation + light.linear_attenuation * d + light.quadratic_attenuation * d * d;
       attenuation = 1 / std::max(denominator, kSmallestDenominator);
-      l = safe_normalize(VP);
-    } else {
-      l = safe_normalize(glm::dvec3(light.position));
     }
     double spot = 1;
     if (light.spot_cutoff != 180) {
       const double cos_angle = glm::dot(-l, safe_normalize(light.spot_direction));
-      // cos 90 degrees is 0 exactly here (std::cos gives 6e-17): the hemisphere includes its rim.
-      const double cos_cutoff = light.spot_cutoff == 90 ? 0.0 : std::cos(light.spot_cutoff * kPi / 180);
-      spot = cos_angle >= cos_cutoff ? power(cos_angle, light.spot_exponent) : 0;
+      spot = cos_angle >= cos_cutoff(light.spot_cutoff) ? power(cos_angle, light.spot_exponent) : 0;
     }
     const double n_dot_l = glm::dot(n, l);
     glm::dvec4 term = m.ambient * light.ambient + std::max(n_dot_l, 0.0) * m.diffuse * light.diffuse;
@@ -88,6 +92,23 @@ glm::dvec4 evaluate(const LightingState& state, const SurfacePoint& point) {
   }
   colour.a = m.diffuse.a;
   return clamp01(colour);
+}
+
+double discontinuity_distance(const LightingState& state, const SurfacePoint& point) {
+  const bool back = state.model.two_side && !point.front_facing;
+  const glm::dvec3 n = back ? -point.normal : point.normal;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Light& light : state.lights) {
+    if (!light.enabled) continue;
+    const glm::dvec3 l = direction_to_light(light, point.position);
+    nearest = std::min(nearest, std::abs(glm::dot(n, l)));
+    if (light.spot_cutoff != 180) {
+      const double cos_angle = glm::dot(-l, safe_normalize(light.spot_direction));
+      const double angle = std::acos(std::clamp(cos_angle, -1.0, 1.0));
+      nearest = std::min(nearest, std::abs(angle - light.spot_cutoff * kPi / 180));
+    }
+  }
+  return nearest;
 }
 
 glm::dvec3 eye_normal(const glm::dmat4& modelview, const glm::dvec3& object_normal, NormalMode mode) {

@@ -94,6 +94,11 @@ struct SurfacePoint {
 // The lit colour, RGBA clamped to [0,1].
 glm::dvec4 evaluate(const LightingState& state, const SurfacePoint& point);
 
+// How close the point lies to a step of the equation: the smallest |n.l| (the terminator, where
+// f_i switches the highlight off: a visible step for Blinn's term with a small S) and, for spot
+// lights, the angle in radians to the cone's edge, over the enabled lights.
+double discontinuity_distance(const LightingState& state, const SurfacePoint& point);
+
 // What GL does to glNormal before lighting (GL 2.1, section 2.11.3): multiply by the inverse of the
 // modelview's upper 3x3, then GL_NORMALIZE (to unit length), GL_RESCALE_NORMAL (by the factor that
 // makes unit normals unit under a uniform scale) or nothing.

@@ -1,0 +1,129 @@
+#include "lighting_demo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "errors.h"
+#include "lighting_gl.h"
+
+namespace cglab {
+
+ParamSpec shading_param(const std::string& default_value) {
+  return ParamSpec::choice("shading", default_value, {{"gouraud", 0}, {"per_pixel", 1}},
+                           "gouraud: fixed-function glLight per vertex; per_pixel: the GLSL Phong shader");
+}
+
+ParamSpec reflection_param(const std::string& default_value) {
+  return ParamSpec::choice("reflection", default_value, {{"blinn", 0}, {"phong", 1}},
+                           "specular term: blinn (h.N)^S as GL computes it, phong (r.a)^S (needs per_pixel)");
+}
+
+ParamSpec slices_param(int default_value) {
+  return ParamSpec::integral("slices", default_value, 4, 256,
+                             "tessellation: sphere slices around (stacks = slices/2), wall quads per side");
+}
+
+lighting::SpecularTerm specular_term(const ParamValues& params) {
+  return params.text("reflection") == "phong" ? lighting::SpecularTerm::phong : lighting::SpecularTerm::blinn;
+}
+
+void validate_shading(const ParamValues& params) {
+  if (params.text("reflection") == "phong" && params.text("shading") != "per_pixel") {
+    throw UsageError("reflection=phong needs shading=per_pixel: fixed-function GL computes only Blinn's (h.N)^S");
+  }
+}
+
+FramebufferNeeds lit_scene_needs(const ParamValues& params) {
+  FramebufferNeeds needs;
+  needs.depth_bits = 24;
+  needs.glsl = params.text("shading") == "per_pixel";
+  return needs;
+}
+
+void Shading::begin(const ParamValues& params) {
+  if (params.text("shading") != "per_pixel") {
+    glUseProgram(0);
+    return;
+  }
+  if (!shader_) shader_ = std::make_unique<PhongShader>();
+  shader_->use(specular_term(params));
+}
+
+void Shading::end() { glUseProgram(0); }
+
+const Mesh& MeshCache::sphere(int slices, double open_degrees) {
+  if (slices != sphere_slices_ || open_degrees != open_degrees_) {
+    sphere_ = sphere_mesh(slices, std::max(2, slices / 2), open_degrees);
+    sphere_slices_ = slices;
+    open_degrees_ = open_degrees;
+  }
+  return sphere_;
+}
+
+const Mesh& MeshCache::square(int cells) {
+  if (cells != square_cells_) {
+    square_ = square_mesh(cells);
+    square_cells_ = cells;
+  }
+  return square_;
+}
+
+void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
+  glPushMatrix();
+  glTranslated(centre.x, centre.y, centre.z);
+  glScaled(radius, radius, radius);
+  glEnable(GL_RESCALE_NORMAL);
+  draw_mesh(unit_sphere);
+  glDisable(GL_RESCALE_NORMAL);
+  glPopMatrix();
+}
+
+void draw_wall(const Mesh& square, const OrthoView& view, double z) {
+  glPushMatrix();
+  glTranslated((view.left + view.right) / 2, (view.bottom + view.top) / 2, z);
+  glScaled((view.right - view.left) / 2, (view.top - view.bottom) / 2, 1);  // keeps the normal (0,0,1)
+  draw_mesh(square);
+  glPopMatrix();
+}
+
+void draw_light_marker(const glm::dvec3& position) {
+  constexpr double kPi = 3.14159265358979323846;
+  glDisable(GL_LIGHTING);
+  glColor3f(1, 1, 0.7f);
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex3d(position.x, position.y, position.z);
+  for (int i = 0; i <= 16; ++i) {
+    glVertex3d(position.x + 0.04 * std::cos(i * kPi / 8), position.y + 0.04 * std::sin(i * kPi / 8), position.z);
+  }
+  glEnd();
+}
+
+SphereProbe probe_sphere(const glm::dvec3& centre, double radius, const ParamValues& params) {
+  SphereProbe probe{centre, radius, lighting::read_lighting_state()};
+  probe.state.specular_term = specular_term(params);
+  return probe;
+}
+
+Metrics reference_metrics(const Frame& frame, const OrthoView& view, const std::vector<SphereProbe>& spheres) {
+  const ReferenceError e = sphere_reference_error(read_color_buffer(frame.width, frame.height), view, spheres, 0.9);
+  return {{"reference_max_error_lsb", e.max_lsb}, {"reference_rms_error_lsb", e.rms_lsb},
+          {"reference_pixels", double(e.pixels)}};
+}
+
+void bench_tessellation(BenchRunner& runner) {
+  const BenchSample reference = runner.measure({{"shading", "per_pixel"}, {"slices", "256"}});
+  for (const char* shading : {"gouraud", "per_pixel"}) {
+    for (const char* slices : {"8", "16", "32", "64", "128"}) {
+      BenchSample sample;
+      try {
+        sample = runner.measure({{"shading", shading}, {"slices", slices}});
+      } catch (const UsageError&) {
+        break;  // gouraud with reflection=phong: fixed-function GL has no such term
+      }
+      runner.row(std::string(shading) + "_slices", slices, sample, reference.image);
+    }
+  }
+}
+
+}  // namespace cglab

@@ -1,0 +1,144 @@
+// attenuation — lecture 7.2 "Abschwaechung des Lichts durch Abstaende": the lecture divides the
+// light's contribution by the distance plus a constant,
+//     I = I_a k_a + I_in (k_d (l.N) + k_s (r.a)^S) / (c + eps),
+// "zum Abstand wird eine Konstante eps addiert, um eine Division durch 0 zu vermeiden". OpenGL's
+// positional lights are attenuated by 1 / (kc + kl d + kq d^2) with d the distance to the light
+// (glLightf GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION); the
+// lecture's form is kc = eps, kl = 1, kq = 0. (The slide calls c the distance to the viewer; for
+// a light at the eye, a headlight, both are the same.) Directional lights (w = 0) are never
+// attenuated. The light's ambient part is attenuated too, the scene's I_a k_a is not.
+//
+// A point light (the small disc) at the upper left lights a wall and four spheres at growing
+// distances. The metrics give each sphere's attenuation factor at its centre. close_light puts
+// the light just in front of the wall: a bright spot whose size the per-vertex lighting of a
+// coarse wall (shading=gouraud, few slices) misses.
+#include "demo.h"
+#include "errors.h"
+#include "lighting_demo.h"
+
+namespace {
+
+constexpr double kWallZ = -6, kSphereZ = -5;
+
+class Attenuation final : public cglab::Demo {
+ public:
+  cglab::DemoInfo info() const override {
+    using cglab::ParamSpec;
+    return {"attenuation",
+            "7.2 Abschwaechung des Lichts durch Abstaende",
+            "a point light without attenuation, with the lecture's 1/(c+eps), and with GL's constant/linear/quadratic",
+            {{"none", "no attenuation (GL's default kc = 1): the far spheres are as bright as the near one",
+              {{"attenuation", "none"}, {"intensity", "1"}}},
+             {"lecture", "the lecture's 1/(c + eps): kc = eps, kl = 1, kq = 0", {}},
+             {"quadratic", "1/(kc + kl d + kq d^2) with kq > 0: a steep falloff",
+              {{"attenuation", "gl"}, {"kc", "0.2"}, {"kl", "0"}, {"kq", "0.6"}}},
+             {"close_light", "the light 0.15 in front of the wall, per pixel: a bright spot",
+              {{"light_x", "0.1"}, {"light_y", "0.35"}, {"light_z", "-5.85"}, {"epsilon", "0.1"},
+               {"intensity", "1"}, {"shading", "per_pixel"}}},
+             {"close_light_gouraud", "the same per vertex on a wall of 8 x 8 quads: the spot is lost between vertices",
+              {{"light_x", "0.1"}, {"light_y", "0.35"}, {"light_z", "-5.85"}, {"epsilon", "0.1"},
+               {"intensity", "1"}, {"slices", "8"}}}},
+            {ParamSpec::choice("attenuation", "lecture", {{"none", 0}, {"lecture", 1}, {"gl", 2}},
+                               "none: kc=1 kl=0 kq=0; lecture: 1/(c+eps); gl: 1/(kc + kl d + kq d^2)"),
+             ParamSpec::number("epsilon", 0.5, 0.01, 10, "the lecture's eps (kc = eps, kl = 1)"),
+             ParamSpec::number("kc", 1, 0, 10, "gl: GL_CONSTANT_ATTENUATION"),
+             ParamSpec::number("kl", 0, 0, 10, "gl: GL_LINEAR_ATTENUATION"),
+             ParamSpec::number("kq", 0, 0, 10, "gl: GL_QUADRATIC_ATTENUATION"),
+             ParamSpec::number("intensity", 2.5, 0, 20, "I_in: the light's GL_DIFFUSE and GL_SPECULAR, grey"),
+             ParamSpec::number("light_x", -0.85, -3, 3, "light position (eye coordinates; the wall is at z = -6)"),
+             ParamSpec::number("light_y", 0.7, -3, 3, "light position"),
+             ParamSpec::number("light_z", -4.6, -5.99, 0, "light position (in front of the wall)"),
+             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(48)}};
+  }
+
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
+
+  void validate(const cglab::ParamValues& p) const override {
+    cglab::validate_shading(p);
+    if (p.text("attenuation") == "gl" && p.num("kc") + p.num("kl") + p.num("kq") == 0) {
+      throw cglab::UsageError("attenuation=gl needs kc, kl or kq > 0 (all 0 divides by 0)");
+    }
+  }
+
+  void draw(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
+    const double aspect = double(f.width) / f.height;
+    view_ = {-aspect, aspect, -1, 1};
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+
+    const glm::dvec3 light(p.num("light_x"), p.num("light_y"), p.num("light_z"));
+    const GLfloat position[4] = {GLfloat(light.x), GLfloat(light.y), GLfloat(light.z), 1};  // w = 1: a point light
+    const GLfloat I = GLfloat(p.num("intensity"));
+    const GLfloat intensity[4] = {I, I, I, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, intensity);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, intensity);
+    const Factors k = factors(p);
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, k.constant);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, k.linear);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, k.quadratic);
+    glEnable(GL_LIGHT0);
+    const GLfloat scene_ambient[4] = {0.1f, 0.1f, 0.1f, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
+    glEnable(GL_LIGHTING);
+
+    shading_.begin(p);
+    const GLfloat wall[4] = {0.55f, 0.55f, 0.6f, 1}, black[4] = {0, 0, 0, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, wall);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+    cglab::draw_wall(mesh_.square(p.integer("slices")), view_, kWallZ);
+
+    const GLfloat sphere_colour[4] = {0.85f, 0.45f, 0.2f, 1}, white[4] = {0.6f, 0.6f, 0.6f, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, sphere_colour);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, 20);
+    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
+    spheres_.clear();
+    for (int i = 0; i < 4; ++i) {
+      const glm::dvec3 centre((-0.6 + 0.4 * i) * aspect, -0.45, kSphereZ);
+      cglab::draw_sphere(sphere, centre, 0.2);
+      spheres_.push_back(cglab::probe_sphere(centre, 0.2, p));
+    }
+    shading_.end();
+    cglab::draw_light_marker(light);
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  // The factor 1/(kc + kl d + kq d^2) at each sphere's centre, nearest first.
+  cglab::Metrics metrics(const cglab::Frame& f) override {
+    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    const Factors k = factors(f.params);
+    const cglab::lighting::Light& light = spheres_.front().state.lights[0];
+    for (size_t i = 0; i < spheres_.size(); ++i) {
+      const double d = glm::length(glm::dvec3(light.position) - spheres_[i].centre);
+      m.emplace_back("attenuation_sphere_" + std::to_string(i + 1), 1 / (k.constant + k.linear * d + k.quadratic * d * d));
+    }
+    return m;
+  }
+
+  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
+
+ private:
+  struct Factors {
+    GLfloat constant, linear, quadratic;
+  };
+  static Factors factors(const cglab::ParamValues& p) {
+    if (p.text("attenuation") == "none") return {1, 0, 0};
+    if (p.text("attenuation") == "lecture") return {GLfloat(p.num("epsilon")), 1, 0};  // 1 / (eps + d)
+    return {GLfloat(p.num("kc")), GLfloat(p.num("kl")), GLfloat(p.num("kq"))};
+  }
+
+  cglab::Shading shading_;
+  cglab::MeshCache mesh_;
+  cglab::OrthoView view_{-1, 1, -1, 1};
+  std::vector<cglab::SphereProbe> spheres_;
+};
+
+}  // namespace
+
+CGLAB_DEMO(Attenuation)

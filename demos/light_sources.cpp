@@ -1,0 +1,133 @@
+// light_sources — lecture 7.3 "Arten von Lichtquellen" and "Gerichtete Lichtquellen im
+// Beleuchtungsmodell": a wall and three spheres under each kind of light, all set with glLight.
+//  - headlight: "Lichtquelle, die direkt aus der Betrachterposition eine Szene beleuchtet, l = a":
+//    GL_POSITION (0,0,0,1) with the modelview at identity is the eye; GL_LIGHT_MODEL_LOCAL_VIEWER
+//    makes a the direction to that eye too, so l = a everywhere.
+//  - point: GL_POSITION (x,y,z,1), radially symmetric.
+//  - directional: GL_POSITION (x,y,z,0), "parallele Strahlen bei unendlich entfernter Lichtquelle".
+//  - spot: a point light whose intensity is weighted by (l_N . -l)^t (GL_SPOT_DIRECTION l_N,
+//    GL_SPOT_EXPONENT t, "Fokussierung mit Exponent t"), and 0 outside GL_SPOT_CUTOFF (degrees;
+//    GL accepts 0..90 and 180, which means no spot):
+//        I = I_a k_a + I_in (l_N . -l)^t (k_d (l.N) + k_s (r.a)^S)
+// spot_gouraud shows the lecture's "Probleme bei Spotlights: Ausfransen der Raender": lit per
+// vertex on a coarse wall, the cone's edge follows the mesh.
+#include "demo.h"
+#include "errors.h"
+#include "lighting_demo.h"
+
+namespace {
+
+constexpr double kWallZ = -6, kSphereZ = -5;
+
+class LightSources final : public cglab::Demo {
+ public:
+  cglab::DemoInfo info() const override {
+    using cglab::ParamSpec;
+    return {"light_sources",
+            "7.3 Lichtquellen",
+            "headlight, point light, directional light and spotlight (exponent t, cutoff) set with glLight",
+            {{"headlight", "the light at the eye, local viewer: l = a", {{"type", "headlight"}}},
+             {"point", "a point light in front of the scene, upper left", {{"type", "point"}}},
+             {"directional", "w = 0: parallel rays from the upper left front",
+              {{"type", "directional"}, {"light_z", "1.5"}}},
+             {"spot", "a spotlight aimed at the middle sphere, cutoff 15 degrees, t = 2", {}},
+             {"spot_focused", "the same cone with t = 40: the intensity falls off towards the edge",
+              {{"spot_exponent", "40"}}},
+             {"spot_gouraud", "the spot lit per vertex on 8 x 8 quads: a ragged edge", {{"shading", "gouraud"}, {"slices", "8"}}}},
+            {ParamSpec::choice("type", "spot", {{"headlight", 0}, {"point", 1}, {"directional", 2}, {"spot", 3}},
+                               "the kind of light source"),
+             ParamSpec::number("light_x", -0.6, -3, 3, "point/spot: position (eye coordinates); directional: direction"),
+             ParamSpec::number("light_y", 0.6, -3, 3, "position or direction, y"),
+             ParamSpec::number("light_z", -3, -5.9, 3, "position or direction, z (the wall is at z = -6)"),
+             ParamSpec::number("spot_x", 0.05, -1, 1, "GL_SPOT_DIRECTION l_N: where on the wall the spot aims, x"),
+             ParamSpec::number("spot_y", -0.55, -1, 1, "where on the wall the spot aims, y"),
+             ParamSpec::number("spot_exponent", 2, 0, 128, "t: GL_SPOT_EXPONENT (GL accepts 0..128)"),
+             ParamSpec::number("spot_cutoff", 15, 0, 180, "GL_SPOT_CUTOFF in degrees: 0..90, or 180 for no spot"),
+             ParamSpec::number("shininess", 30, 0, 128, "S of the spheres"),
+             cglab::shading_param("per_pixel"), cglab::reflection_param("blinn"), cglab::slices_param(48)}};
+  }
+
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
+
+  void validate(const cglab::ParamValues& p) const override {
+    cglab::validate_shading(p);
+    const double cutoff = p.num("spot_cutoff");
+    if (cutoff > 90 && cutoff != 180) {
+      throw cglab::UsageError("spot_cutoff must be 0..90 degrees or exactly 180 (no spot), got " +
+                              p.text("spot_cutoff"));
+    }
+    if (p.text("type") == "directional" && p.num("light_x") == 0 && p.num("light_y") == 0 && p.num("light_z") == 0) {
+      throw cglab::UsageError("a directional light needs a direction: light_x, light_y, light_z are all 0");
+    }
+  }
+
+  void draw(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
+    const double aspect = double(f.width) / f.height;
+    view_ = {-aspect, aspect, -1, 1};
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();  // so GL_POSITION is given in eye coordinates: the eye is the origin
+    glEnable(GL_DEPTH_TEST);
+
+    const std::string& type = p.text("type");
+    const glm::vec3 xyz(p.num("light_x"), p.num("light_y"), p.num("light_z"));
+    glm::vec4 position(xyz, 1);                          // point and spot: w = 1
+    if (type == "directional") position = {xyz, 0};     // w = 0: a direction, no position
+    if (type == "headlight") position = {0, 0, 0, 1};    // the eye
+    glLightfv(GL_LIGHT0, GL_POSITION, &position[0]);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, type == "headlight" ? GL_TRUE : GL_FALSE);
+    if (type == "spot") {
+      const glm::vec3 target(p.num("spot_x") * aspect, p.num("spot_y"), kWallZ);
+      const glm::vec3 direction = target - xyz;  // l_N; GL normalizes it
+      glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, &direction[0]);
+      glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, GLfloat(p.num("spot_exponent")));
+      glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, GLfloat(p.num("spot_cutoff")));
+    } else {
+      glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180);  // no spot
+    }
+    glEnable(GL_LIGHT0);
+    const GLfloat scene_ambient[4] = {0.08f, 0.08f, 0.08f, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
+    glEnable(GL_LIGHTING);
+
+    shading_.begin(p);
+    const GLfloat wall[4] = {0.6f, 0.6f, 0.65f, 1}, black[4] = {0, 0, 0, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, wall);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+    cglab::draw_wall(mesh_.square(p.integer("slices")), view_, kWallZ);
+
+    const GLfloat colours[3][4] = {{0.2f, 0.45f, 0.9f, 1}, {0.9f, 0.75f, 0.2f, 1}, {0.3f, 0.8f, 0.35f, 1}};
+    const GLfloat white[4] = {0.8f, 0.8f, 0.8f, 1};
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, GLfloat(p.num("shininess")));
+    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
+    spheres_.clear();
+    for (int i = 0; i < 3; ++i) {
+      glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colours[i]);
+      const glm::dvec3 centre((i - 1) * 0.6 * aspect, -0.5, kSphereZ);
+      cglab::draw_sphere(sphere, centre, 0.25);
+      spheres_.push_back(cglab::probe_sphere(centre, 0.25, p));
+    }
+    shading_.end();
+    if (type == "point" || type == "spot") cglab::draw_light_marker(glm::dvec3(xyz));
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  cglab::Metrics metrics(const cglab::Frame& f) override { return cglab::reference_metrics(f, view_, spheres_); }
+
+  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
+
+ private:
+  cglab::Shading shading_;
+  cglab::MeshCache mesh_;
+  cglab::OrthoView view_{-1, 1, -1, 1};
+  std::vector<cglab::SphereProbe> spheres_;
+};
+
+}  // namespace
+
+CGLAB_DEMO(LightSources)

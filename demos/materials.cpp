@@ -1,0 +1,192 @@
+// materials — lecture 7.2/7.3 "Beleuchtung in OpenGL": surface properties with
+// glMaterial(face, name, param) for the front and the back face: GL_AMBIENT, GL_DIFFUSE,
+// GL_AMBIENT_AND_DIFFUSE, GL_SPECULAR, GL_SHININESS, GL_EMISSION; the light model's
+// GL_LIGHT_MODEL_TWO_SIDE ("einseitige oder zweiseitige Beleuchtungsberechnung"); and the second
+// way, glEnable(GL_COLOR_MATERIAL) with glColorMaterial(face, mode): glColor then sets the named
+// material property ("glEnable(GL_LIGHTING) setzt glColor ausser Kraft" otherwise).
+//
+// scene=bowl: a sphere cut open and tilted towards the eye. Its inside shows the back faces. With
+// two-sided lighting GL lights them with the back material (orange) and the reversed normal; with
+// one-sided lighting it uses the front material (blue) and the outward normal, which points away
+// from the light: the inside stays dark where it should be lit.
+#include <cmath>
+
+#include "demo.h"
+#include "lighting_demo.h"
+
+namespace {
+
+constexpr double kSphereZ = -5;
+
+class Materials final : public cglab::Demo {
+ public:
+  cglab::DemoInfo info() const override {
+    using cglab::ParamSpec;
+    return {"materials",
+            "7.3 Beleuchtung in OpenGL: glMaterial, GL_LIGHT_MODEL_TWO_SIDE, GL_COLOR_MATERIAL",
+            "front and back materials on an open bowl with one- and two-sided lighting; emission; glColorMaterial",
+            {{"two_side", "the open bowl, GL_LIGHT_MODEL_TWO_SIDE on: the inside has the back material", {}},
+             {"one_side", "the same with one-sided lighting: the inside uses the front material and wrong normals",
+              {{"two_side", "off"}}},
+             {"kinds", "three materials: matte (S = 2), plastic (white k_s, S = 40), metal (coloured k_s, S = 90)",
+              {{"scene", "kinds"}}},
+             {"emission", "GL_EMISSION 0, 0.25, 0.5: self-luminous, independent of the light; it lights nothing else",
+              {{"scene", "emission"}}},
+             {"color_material", "glColor sets GL_AMBIENT_AND_DIFFUSE through glColorMaterial",
+              {{"scene", "color_material"}}},
+             {"color_ignored", "the same glColor calls without GL_COLOR_MATERIAL: lighting ignores them",
+              {{"scene", "color_material"}, {"color_material", "off"}}}},
+            {ParamSpec::choice("scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
+                               "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
+             ParamSpec::toggle("two_side", true, "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE)"),
+             ParamSpec::number("opening", 65, 10, 170, "bowl: the angle of the cap cut away, degrees"),
+             ParamSpec::number("tilt", 55, -90, 90, "bowl: rotation about x towards the eye, degrees"),
+             ParamSpec::number("emission", 0.5, 0, 1, "emission: GL_EMISSION of the last sphere (the middle gets half)"),
+             ParamSpec::toggle("color_material", true, "color_material: glEnable(GL_COLOR_MATERIAL)"),
+             ParamSpec::choice("color_mode", "ambient_and_diffuse",
+                               {{"ambient_and_diffuse", GL_AMBIENT_AND_DIFFUSE}, {"diffuse", GL_DIFFUSE},
+                                {"ambient", GL_AMBIENT}, {"specular", GL_SPECULAR}, {"emission", GL_EMISSION}},
+                               "glColorMaterial(GL_FRONT, mode)"),
+             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(64)}};
+  }
+
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
+  void validate(const cglab::ParamValues& p) const override { cglab::validate_shading(p); }
+
+  void draw(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
+    const double aspect = double(f.width) / f.height;
+    view_ = {-aspect, aspect, -1, 1};
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+
+    const GLfloat direction[4] = {-0.4f, 0.8f, 1, 0};  // from the upper left front
+    glLightfv(GL_LIGHT0, GL_POSITION, direction);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, p.on("two_side") ? GL_TRUE : GL_FALSE);
+    glEnable(GL_LIGHTING);
+
+    spheres_.clear();
+    const std::string& scene = p.text("scene");
+    if (scene == "bowl") {
+      draw_bowl(p);
+    } else if (scene == "kinds") {
+      draw_kinds(p);
+    } else if (scene == "emission") {
+      draw_emission(p);
+    } else {
+      draw_color_material(p);
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  cglab::Metrics metrics(const cglab::Frame& f) override {
+    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    GLboolean two_side = GL_FALSE;
+    glGetBooleanv(GL_LIGHT_MODEL_TWO_SIDE, &two_side);
+    m.emplace_back("two_side", two_side);
+    return m;
+  }
+
+  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
+
+ private:
+  void draw_bowl(const cglab::ParamValues& p) {
+    const GLfloat outside[4] = {0.2f, 0.4f, 0.9f, 1}, inside[4] = {0.95f, 0.55f, 0.15f, 1};
+    const GLfloat white[4] = {1, 1, 1, 1}, dim[4] = {0.3f, 0.3f, 0.3f, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, outside);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, inside);  // used only with two-sided lighting
+    glMaterialfv(GL_BACK, GL_SPECULAR, dim);
+    glMaterialf(GL_BACK, GL_SHININESS, 10);
+    shading_.begin(p);
+    glPushMatrix();
+    glTranslated(0, -0.1, kSphereZ);
+    glRotated(p.num("tilt"), 1, 0, 0);  // the opening (around +y) turns towards the eye
+    glScaled(0.75, 0.75, 0.75);
+    glEnable(GL_RESCALE_NORMAL);
+    cglab::draw_mesh(mesh_.sphere(p.integer("slices"), p.num("opening")));
+    glDisable(GL_RESCALE_NORMAL);
+    glPopMatrix();
+    shading_.end();
+  }
+
+  // Three material definitions: what glMaterial's parameters do together.
+  void draw_kinds(const cglab::ParamValues& p) {
+    struct Kind {
+      GLfloat ambient_and_diffuse[4], specular[4], shininess;
+    };
+    const Kind kinds[3] = {{{0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},    // matte: hardly any k_s
+                           {{0.2f, 0.6f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},      // plastic: white k_s
+                           {{0.5f, 0.36f, 0.12f, 1}, {0.95f, 0.75f, 0.35f, 1}, 90}};  // metal: coloured k_s
+    shading_.begin(p);
+    for (int i = 0; i < 3; ++i) {
+      glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, kinds[i].ambient_and_diffuse);
+      glMaterialfv(GL_FRONT, GL_SPECULAR, kinds[i].specular);
+      glMaterialf(GL_FRONT, GL_SHININESS, kinds[i].shininess);
+      draw_in_row(i, p);
+    }
+    shading_.end();
+  }
+
+  // GL_EMISSION adds a constant colour: no light needed, and no other surface is lit by it.
+  void draw_emission(const cglab::ParamValues& p) {
+    const GLfloat diffuse[4] = {0.5f, 0.3f, 0.1f, 1}, none[4] = {0, 0, 0, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, none);
+    shading_.begin(p);
+    for (int i = 0; i < 3; ++i) {
+      const GLfloat e = GLfloat(p.num("emission") * i / 2);
+      const GLfloat emission[4] = {e, e * 0.8f, e * 0.2f, 1};
+      glMaterialfv(GL_FRONT, GL_EMISSION, emission);
+      draw_in_row(i, p);
+    }
+    glMaterialfv(GL_FRONT, GL_EMISSION, none);
+    shading_.end();
+  }
+
+  // glColor per sphere. With GL_COLOR_MATERIAL it sets the material property glColorMaterial
+  // names; without it, lighting uses the material and ignores glColor.
+  void draw_color_material(const cglab::ParamValues& p) {
+    const GLfloat grey[4] = {0.6f, 0.6f, 0.6f, 1}, specular[4] = {0.5f, 0.5f, 0.5f, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, grey);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT, GL_SHININESS, 30);
+    glColorMaterial(GL_FRONT, GLenum(p.choice_value("color_mode")));
+    if (p.on("color_material")) glEnable(GL_COLOR_MATERIAL);
+    const GLfloat colours[3][3] = {{0.9f, 0.2f, 0.15f}, {0.2f, 0.8f, 0.25f}, {0.2f, 0.35f, 0.95f}};
+    for (int i = 0; i < 3; ++i) {
+      glColor3fv(colours[i]);
+      shading_.begin(p);  // the shader reads GL_COLOR_MATERIAL's state as uniforms
+      draw_in_row(i, p);
+    }
+    shading_.end();
+    glDisable(GL_COLOR_MATERIAL);
+    // GL_COLOR_MATERIAL changed the material itself; reset what it may have tracked.
+    const GLfloat none[4] = {0, 0, 0, 1};
+    glMaterialfv(GL_FRONT, GL_EMISSION, none);
+  }
+
+  void draw_in_row(int i, const cglab::ParamValues& p) {
+    const double aspect = view_.right;
+    const glm::dvec3 centre((i - 1) * 0.62 * aspect, 0, kSphereZ);
+    const double radius = std::min(0.27 * aspect, 0.5);
+    cglab::draw_sphere(mesh_.sphere(p.integer("slices")), centre, radius);
+    spheres_.push_back(cglab::probe_sphere(centre, radius, p));
+  }
+
+  cglab::Shading shading_;
+  cglab::MeshCache mesh_;
+  cglab::OrthoView view_{-1, 1, -1, 1};
+  std::vector<cglab::SphereProbe> spheres_;
+};
+
+}  // namespace
+
+CGLAB_DEMO(Materials)

@@ -1,0 +1,88 @@
+// specular_exponent — lecture 7.2 "Spiegelnde Reflexion (spekular)", "Auswirkung des
+// Spiegelungsexponenten": I_spekular = I_in k_s (cos phi)^S. Eight spheres with S = 1, 2, 4, ...,
+// 128 (glMaterialf(GL_FRONT, GL_SHININESS, S)), the largest GL accepts. "Grosse S: sehr glatte
+// Oberflaeche (punktfoermiges Glanzlicht); kleine S: matte Oberflaeche (ausgedehntes Glanzlicht)."
+//
+// With shading=gouraud GL evaluates the highlight at the vertices only: a sharp highlight
+// (large S) falls between vertices and comes out faceted or too dim; shading=per_pixel does not.
+#include "demo.h"
+#include "lighting_demo.h"
+
+namespace {
+
+constexpr double kSphereZ = -5;
+constexpr float kExponents[8] = {1, 2, 4, 8, 16, 32, 64, 128};
+
+class SpecularExponent final : public cglab::Demo {
+ public:
+  cglab::DemoInfo info() const override {
+    using cglab::ParamSpec;
+    return {"specular_exponent",
+            "7.2 Spiegelnde Reflexion: Auswirkung des Spiegelungsexponenten",
+            "the specular exponent S from 1 to 128: wide highlights for small S, point-like for large S",
+            {{"gouraud", "S = 1 .. 128 with fixed-function lighting per vertex (Blinn's (h.N)^S)", {}},
+             {"per_pixel", "the same with per-pixel lighting: the sharp highlights are round",
+              {{"shading", "per_pixel"}}},
+             {"phong_term", "per pixel with the lecture's (r.a)^S: smaller highlights than Blinn's at the same S",
+              {{"shading", "per_pixel"}, {"reflection", "phong"}}},
+             {"specular_only", "only I_in k_s (h.N)^S, per pixel: the highlight's size alone",
+              {{"shading", "per_pixel"}, {"diffuse", "0"}}}},
+            {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
+             ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
+             ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
+             ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0"),
+             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(32)}};
+  }
+
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
+  void validate(const cglab::ParamValues& p) const override { cglab::validate_shading(p); }
+
+  void draw(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
+    const double aspect = double(f.width) / f.height;
+    view_ = {-aspect, aspect, -1, 1};
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+
+    const GLfloat direction[4] = {GLfloat(p.num("light_x")), GLfloat(p.num("light_y")), 1, 0};
+    glLightfv(GL_LIGHT0, GL_POSITION, direction);  // GL_LIGHT0: white diffuse and specular by default
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING);
+    const GLfloat kd = GLfloat(p.num("diffuse")), ks = GLfloat(p.num("specular"));
+    const GLfloat diffuse[4] = {kd, kd, kd, 1}, specular[4] = {ks, ks, ks, 1};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+
+    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
+    const double dx = 2 * aspect / 4, radius = std::min(0.42 * dx, 0.44);
+    spheres_.clear();
+    shading_.begin(p);
+    for (int i = 0; i < 8; ++i) {
+      glMaterialf(GL_FRONT, GL_SHININESS, kExponents[i]);  // S
+      const glm::dvec3 centre((i % 4 - 1.5) * dx, i < 4 ? 0.5 : -0.5, kSphereZ);
+      cglab::draw_sphere(sphere, centre, radius);
+      spheres_.push_back(cglab::probe_sphere(centre, radius, p));
+    }
+    shading_.end();
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  cglab::Metrics metrics(const cglab::Frame& f) override { return cglab::reference_metrics(f, view_, spheres_); }
+
+  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
+
+ private:
+  cglab::Shading shading_;
+  cglab::MeshCache mesh_;
+  cglab::OrthoView view_{-1, 1, -1, 1};
+  std::vector<cglab::SphereProbe> spheres_;
+};
+
+}  // namespace
+
+CGLAB_DEMO(SpecularExponent)
