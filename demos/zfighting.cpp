@@ -12,8 +12,9 @@
 // smallest separation at which no red pixel is left, for far/near from 10^1.5 to 10^6, and draws it
 // (white dots) over the predicted Δz at the planes' far edge for 16, 24 and 32 bits (orange, cyan,
 // magenta lines; the context's own bit depth thick). Axes: log10(far/near) 1..6 to the right,
-// log10(separation/distance) -8..0 upwards, one grid line per decade. --bench runs the same sweep
-// through fresh contexts for every depth bit count the backend gives.
+// log10(separation/distance) -8..0 upwards, one grid line per decade. The 32-bit plot needs EGL:
+//   zfighting --backend egl --variant plot --set depth_bits=32 --out plot32.png
+// --bench runs the same sweep through fresh contexts for every depth bit count the backend gives.
 #include <cmath>
 #include <functional>
 #include <iostream>
