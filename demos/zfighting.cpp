@@ -351,6 +351,12 @@ class ZFighting final : public cglab::Demo {
   void bench(cglab::BenchRunner& runner) override {
     for (int bits : kDepthBits) {
       const std::string depth = std::to_string(bits);
+      cglab::FramebufferNeeds depth_only;
+      depth_only.depth_bits = bits;
+      if (!runner.backend_offers(depth_only)) {
+        std::cerr << "zfighting: this backend has no " << bits << "-bit depth buffer, skipped\n";
+        continue;
+      }
       for (double near : {1.0, 0.1, 0.01, 0.001}) {
         const cglab::Settings base{{"view", "scene"}, {"depth_bits", depth}, {"near", number(near)}, {"far", "100"}};
         auto with_separation = [&](double sep) {
@@ -360,13 +366,7 @@ class ZFighting final : public cglab::Demo {
         };
         PlanePair scene{near, 100, 10, 0, 60 * kPi / 180};
         const double predicted = predicted_separation(scene, bits);
-        cglab::BenchSample at_predicted;
-        try {
-          at_predicted = runner.measure(with_separation(predicted));
-        } catch (const cglab::RuntimeError& e) {
-          std::cerr << "zfighting: no " << bits << "-bit depth buffer on this backend, skipped (" << e.what() << ")\n";
-          break;
-        }
+        const cglab::BenchSample at_predicted = runner.measure(with_separation(predicted));
         const double measured = minimal_separation(predicted, room_for_separation(scene), [&](double sep) {
           scene.separation = sep;
           return fighting_fraction(runner.measure(with_separation(sep)).image, scene) > 0;

@@ -77,14 +77,14 @@ TEST(ZFighting, BadValuesAreUsageErrors) {
   }
 }
 
-TEST(ZFighting, DepthBitsTheContextLacksAreARuntimeError) {
+TEST(ZFighting, AContextWithOtherDepthBitsIsARuntimeError) {
+  DemoHarness h = harness({{"depth_bits", "24"}});
+  h.set("depth_bits", "16");  // as the window's panel may: the context keeps its 24 bits
   try {
-    DemoHarness h = harness({{"depth_bits", "32"}});
-    if (h.framebuffer().depth_bits == 32) return;  // EGL has a 32-bit depth buffer
     h.draw();
-    ADD_FAILURE() << "drew with " << h.framebuffer().depth_bits << " depth bits for depth_bits=32";
+    ADD_FAILURE() << "drew a 16-bit lesson with a 24-bit depth buffer";
   } catch (const cglab::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("depth bits"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("24 depth bits"), std::string::npos) << e.what();
   }
 }
 
