@@ -55,6 +55,10 @@ bool is_headless(const std::string& backend);
 // line when the library, the display or the configuration is not to be had.
 std::unique_ptr<Backend> create_backend(const std::string& name, const ContextRequest& request);
 
+// The first headless backend (osmesa, then egl) whose context really holds request.needs, GL
+// loaded (OSMesa makes 24 bits of a 32-bit depth request; EGL has a 32-bit config).
+std::unique_ptr<Backend> create_fitting_headless_backend(const ContextRequest& request);
+
 std::unique_ptr<Backend> create_osmesa_backend(const ContextRequest& request);
 std::unique_ptr<Backend> create_egl_backend(const ContextRequest& request);
 

@@ -6,6 +6,7 @@
 
 #include "backend.h"
 #include "errors.h"
+#include "gl.h"
 
 namespace cglab {
 
@@ -53,6 +54,25 @@ std::unique_ptr<Backend> create_backend(const std::string& name, const ContextRe
   }
 #endif
   throw RuntimeError("backend " + name + " was not built (its headers were missing at configure time)");
+}
+
+}  // namespace cglab
+
+namespace cglab {
+
+std::unique_ptr<Backend> create_fitting_headless_backend(const ContextRequest& request) {
+  std::string reasons;
+  for (const auto& name : built_backends()) {
+    if (!is_headless(name)) continue;
+    try {
+      auto backend = create_backend(name, request);
+      load_gl(*backend, request.needs);
+      return backend;
+    } catch (const RuntimeError& e) {
+      reasons += std::string(reasons.empty() ? "" : "; ") + e.what();
+    }
+  }
+  throw RuntimeError("no headless backend has this framebuffer: " + reasons);
 }
 
 }  // namespace cglab

@@ -12,6 +12,13 @@ struct FramebufferNeeds {
   bool glsl = false;     // the scene compiles shaders (needs GL 2.0)
   bool single_buffered = false;  // window: draw straight into the front buffer
   bool stereo_if_offered = false;  // window: quad-buffered stereo where the display has it
+
+  bool operator==(const FramebufferNeeds& o) const {
+    return depth_bits == o.depth_bits && stencil_bits == o.stencil_bits && accum_bits == o.accum_bits &&
+           samples == o.samples && glsl == o.glsl && single_buffered == o.single_buffered &&
+           stereo_if_offered == o.stereo_if_offered;
+  }
+  bool operator!=(const FramebufferNeeds& o) const { return !(*this == o); }
 };
 
 // What the context really has, read back with glGetIntegerv after creation.

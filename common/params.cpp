@@ -117,12 +117,12 @@ void ParamValues::set(const std::string& name, const std::string& text) {
   values_[name] = spec(name).validate(text);
 }
 
-void ParamValues::set_assignment(const std::string& key_equals_value) {
+std::pair<std::string, std::string> parse_assignment(const std::string& key_equals_value) {
   const auto eq = key_equals_value.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw UsageError("--set expects KEY=VALUE, got '" + key_equals_value + "'");
   }
-  set(key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1));
+  return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
 }
 
 double ParamValues::num(const std::string& name) const {

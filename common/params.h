@@ -43,13 +43,15 @@ struct Variant {
   Settings preset;  // applied over the defaults; --set applies over this
 };
 
+// "KEY=VALUE" as given to --set; throws UsageError without a key or '='.
+std::pair<std::string, std::string> parse_assignment(const std::string& key_equals_value);
+
 // The current value of every parameter of a demo, always valid against its specs.
 class ParamValues {
  public:
   explicit ParamValues(const std::vector<ParamSpec>& specs);
 
   void set(const std::string& name, const std::string& text);  // throws UsageError
-  void set_assignment(const std::string& key_equals_value);     // "KEY=VALUE", throws UsageError
   void reset();
 
   double num(const std::string& name) const;

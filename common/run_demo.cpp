@@ -15,6 +15,7 @@
 #include "compare.h"
 #include "demo.h"
 #include "errors.h"
+#include "scene.h"
 
 namespace cglab {
 
@@ -81,73 +82,13 @@ const CompareApi& compare_api() {
   return *api;
 }
 
-Image read_frame(int width, int height) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgb.resize(static_cast<size_t>(width) * height * 3);
-  std::vector<std::uint8_t> bottom_up(image.rgb.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  const size_t row = static_cast<size_t>(width) * 3;
-  for (int y = 0; y < height; ++y) {
-    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
-  }
-  return image;
-}
-
-// One demo in one context: the frame as the base prepares it, the demo draws it, GL checks it.
-class Scene {
- public:
-  Scene(const DemoFactory& factory, const std::string& backend_name, const ParamValues& params,
-        const FramebufferNeeds& needs, int width, int height, double time, const std::string& label)
-      : label_(label),
-        demo_(factory()),
-        needs_(needs),
-        backend_(create_backend(backend_name, ContextRequest{width, height, needs, "cglab " + label})),
-        frame_{params, width, height, time, load_gl(*backend_, needs)} {
-    demo_->init(frame_);
-    check_gl_errors("after init of " + label_);
-  }
-
-  void draw(double time) {
-    frame_.time = time;
-    glViewport(0, 0, frame_.width, frame_.height);
-    // The base clears exactly the buffers the scene asked for, to black, depth 1 and stencil 0.
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(1);
-    glClearStencil(0);
-    GLbitfield mask = GL_COLOR_BUFFER_BIT;
-    if (needs_.depth_bits) mask |= GL_DEPTH_BUFFER_BIT;
-    if (needs_.stencil_bits) mask |= GL_STENCIL_BUFFER_BIT;
-    if (needs_.accum_bits) mask |= GL_ACCUM_BUFFER_BIT;
-    glClear(mask);
-    demo_->draw(frame_);
-    check_gl_errors("after a frame of " + label_);
-  }
-
-  Image read() { return read_frame(frame_.width, frame_.height); }
-  Metrics metrics() {
-    Metrics m = demo_->metrics(frame_);
-    check_gl_errors("while reading the metrics of " + label_);
-    return m;
-  }
-  Backend& backend() { return *backend_; }
-  const FramebufferGot& framebuffer() const { return frame_.framebuffer; }
-
- private:
-  std::string label_;  // demo/variant, for error messages
-  std::unique_ptr<Demo> demo_;
-  FramebufferNeeds needs_;
-  std::unique_ptr<Backend> backend_;
-  Frame frame_;
-};
-
 class Program {
  public:
   Program(const DemoFactory& factory, Options options)
       : factory_(factory), probe_(factory()), info_(probe_->info()), options_(std::move(options)),
-        params_(info_.params) {}
+        params_(info_.params) {
+    for (const auto& s : options_.sets) overrides_.push_back(parse_assignment(s));
+  }
 
   int run() {
     if (options_.list_variants) {
@@ -183,13 +124,9 @@ class Program {
     throw UsageError("unknown variant '" + name + "' (known: " + known + ")");
   }
 
-  // Defaults, then the variant's preset, then --set.
   void select_variant(int index) {
+    configure(params_, *probe_, info_.variants[index], overrides_);
     variant_ = index;
-    params_.reset();
-    for (const auto& [name, value] : info_.variants[index].preset) params_.set(name, value);
-    for (const auto& s : options_.sets) params_.set_assignment(s);
-    probe_->validate(params_);
   }
 
   std::string where() const { return info_.name + "/" + info_.variants[variant_].name; }
@@ -197,7 +134,10 @@ class Program {
   int render() {
     const auto start = Clock::now();
     const double time = options_.time;
-    Scene scene(factory_, backend_, params_, probe_->needs(params_), options_.width, options_.height, time, where());
+    const FramebufferNeeds needs = probe_->needs(params_);
+    Scene scene(factory_(), params_, needs,
+                create_backend(backend_, ContextRequest{options_.width, options_.height, needs, "cglab " + where()}),
+                options_.width, options_.height, time, where());
     const double setup_ms = ms_since(start);
     double render_ms = 0;
     if (is_headless(backend_)) {
@@ -306,13 +246,10 @@ class Program {
     int swap_interval() const override { return program_.probe_->swap_interval(program_.params_); }
 
    private:
-    // A window keeps the buffers it was created with; a change that needs more is refused.
+    // A window keeps the buffers it was created with; a change that needs other ones is refused.
     void check_fits() const {
-      const FramebufferNeeds n = program_.probe_->needs(program_.params_);
-      const FramebufferGot& got = scene_.framebuffer();
-      if (n.depth_bits > got.depth_bits || n.stencil_bits > got.stencil_bits || n.accum_bits > got.accum_bits ||
-          n.samples > got.samples) {
-        throw UsageError("this needs buffers the window was not created with; restart with --variant/--set");
+      if (program_.probe_->needs(program_.params_) != scene_.needs()) {
+        throw UsageError("this needs other buffers than the window was created with; restart with --variant/--set");
       }
     }
 
@@ -333,11 +270,12 @@ class Program {
     }
     BenchSample measure(const Settings& settings, const FramebufferNeeds* needs) override {
       ParamValues params = program_.params_;
-      for (const auto& [name, value] : settings) params.set(name, value);
-      program_.probe_->validate(params);
+      apply(params, *program_.probe_, settings);
       const Options& o = program_.options_;
-      Scene scene(program_.factory_, program_.backend_, params, needs ? *needs : program_.probe_->needs(params),
-                  o.width, o.height, o.time, program_.where());
+      const FramebufferNeeds n = needs ? *needs : program_.probe_->needs(params);
+      Scene scene(program_.factory_(), params, n,
+                  create_backend(program_.backend_, ContextRequest{o.width, o.height, n, program_.where()}), o.width,
+                  o.height, o.time, program_.where());
       for (int i = 0; i < 2; ++i) scene.draw(o.time);  // warm-up: shader compiles, first-touch allocations
       glFinish();
       std::vector<double> ms;
@@ -381,6 +319,7 @@ class Program {
   std::unique_ptr<Demo> probe_;  // declares info and needs; never gets a context
   DemoInfo info_;
   Options options_;
+  Settings overrides_;  // --set, in order
   ParamValues params_;
   int variant_ = 0;
   std::string backend_;

@@ -307,15 +307,19 @@ class ZFighting final : public cglab::Demo {
     }
   }
 
-  void draw(const cglab::Frame& f) override {
-    // The lesson is the bit count, so a context with other bits is no substitute (checked every
-    // frame: a window keeps its buffers when the panel changes depth_bits).
+  // The lesson is the bit count, so a context with more bits than asked is no substitute. (A window
+  // refuses a live change of depth_bits: it keeps the buffers it was created with.)
+  void init(const cglab::Frame& f) override {
     const int bits = f.params.choice_value("depth_bits");
     if (f.framebuffer.depth_bits != bits) {
       throw cglab::RuntimeError("depth_bits=" + std::to_string(bits) + " asked, but this context has " +
                                 std::to_string(f.framebuffer.depth_bits) +
                                 " depth bits (OSMesa offers 16 and 24, EGL 16, 24 and 32)");
     }
+  }
+
+  void draw(const cglab::Frame& f) override {
+    const int bits = f.params.choice_value("depth_bits");
     const PlanePair scene = plane_pair(f.params);
     const double aspect = double(f.width) / f.height;
     if (f.params.text("view") == "scene") {

@@ -1,6 +1,5 @@
 // A current GL context for unit tests that check lecture formulas against real GL pixels:
-// the first headless backend of this build (osmesa, then egl) whose framebuffer holds `needs`
-// (OSMesa makes 24 bits of a 32-bit depth request; EGL has a 32-bit config), glad loaded through it.
+// the first headless backend whose framebuffer holds `needs`, glad loaded through it.
 #pragma once
 #include <memory>
 

@@ -32,17 +32,18 @@ TEST(Params, RejectsBadValues) {
   EXPECT_THROW(p.set("ref", "256"), UsageError);
   EXPECT_THROW(p.set("func", "LESS"), UsageError);
   EXPECT_THROW(p.set("nope", "1"), UsageError);
-  EXPECT_THROW(p.set_assignment("radius"), UsageError);
-  EXPECT_THROW(p.set_assignment("=1"), UsageError);
+  EXPECT_THROW(parse_assignment("radius"), UsageError);
+  EXPECT_THROW(parse_assignment("=1"), UsageError);
+  EXPECT_EQ(parse_assignment("a=b=c"), std::make_pair(std::string("a"), std::string("b=c")));
   EXPECT_DOUBLE_EQ(p.num("radius"), 0.5) << "a rejected value leaves the old one";
 }
 
 TEST(Params, AcceptsBoundsAndNormalises) {
   const auto s = specs();
   ParamValues p(s);
-  p.set_assignment("radius=1");
-  p.set_assignment("ref=255");
-  p.set_assignment("func=equal");
+  p.set("radius", "1");
+  p.set("ref", "255");
+  p.set("func", "equal");
   EXPECT_DOUBLE_EQ(p.num("radius"), 1.0);
   EXPECT_EQ(p.integer("ref"), 255);
   EXPECT_EQ(p.choice_value("func"), 514);

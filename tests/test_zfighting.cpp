@@ -77,15 +77,4 @@ TEST(ZFighting, BadValuesAreUsageErrors) {
   }
 }
 
-TEST(ZFighting, AContextWithOtherDepthBitsIsARuntimeError) {
-  DemoHarness h = harness({{"depth_bits", "24"}});
-  h.set("depth_bits", "16");  // as the window's panel may: the context keeps its 24 bits
-  try {
-    h.draw();
-    ADD_FAILURE() << "drew a 16-bit lesson with a 24-bit depth buffer";
-  } catch (const cglab::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("24 depth bits"), std::string::npos) << e.what();
-  }
-}
-
 }  // namespace
