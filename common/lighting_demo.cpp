@@ -112,17 +112,17 @@ Metrics reference_metrics(const Frame& frame, const OrthoView& view, const std::
 }
 
 void bench_tessellation(BenchRunner& runner) {
-  const BenchSample reference = runner.measure({{"shading", "per_pixel"}, {"slices", "256"}});
-  for (const char* shading : {"gouraud", "per_pixel"}) {
-    for (const char* slices : {"8", "16", "32", "64", "128"}) {
-      BenchSample sample;
-      try {
-        sample = runner.measure({{"shading", shading}, {"slices", slices}});
-      } catch (const UsageError&) {
-        break;  // gouraud with reflection=phong: fixed-function GL has no such term
-      }
-      runner.row(std::string(shading) + "_slices", slices, sample, reference.image);
-    }
+  const auto render = [&](const char* shading, const char* reflection, const char* slices) {
+    return runner.measure({{"shading", shading}, {"reflection", reflection}, {"slices", slices}});
+  };
+  const BenchSample finest_blinn = render("per_pixel", "blinn", "256");
+  const BenchSample finest_phong = render("per_pixel", "phong", "256");
+  for (const char* slices : {"8", "16", "32", "64", "128"}) {
+    const BenchSample per_pixel = render("per_pixel", "blinn", slices);
+    // Against per-pixel lighting of the same mesh: the same silhouette, only Gouraud's error.
+    runner.row("gouraud_vs_per_pixel_same_slices", slices, render("gouraud", "blinn", slices), per_pixel.image);
+    runner.row("per_pixel_blinn_slices", slices, per_pixel, finest_blinn.image);
+    runner.row("per_pixel_phong_slices", slices, render("per_pixel", "phong", slices), finest_phong.image);
   }
 }
 

@@ -65,8 +65,9 @@ SphereProbe probe_sphere(const glm::dvec3& centre, double radius, const ParamVal
 // reference_max_error_lsb and reference_rms_error_lsb of the frame's spheres (inner 90%).
 Metrics reference_metrics(const Frame& frame, const OrthoView& view, const std::vector<SphereProbe>& spheres);
 
-// --bench: for each shading (gouraud only where the variant's reflection allows it) and slices
-// 8..128, ms per frame and the error against per-pixel shading at 256 slices.
+// --bench over slices 8..128: Gouraud against per-pixel shading of the same mesh (the same
+// silhouette: the error is Gouraud's alone), and per-pixel shading with Blinn's and with Phong's
+// term against its render at 256 slices (the silhouette's facets included).
 void bench_tessellation(BenchRunner& runner);
 
 }  // namespace cglab
