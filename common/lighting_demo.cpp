@@ -34,10 +34,12 @@ void validate_shading(const ParamValues& params) {
   }
 }
 
-FramebufferNeeds lit_scene_needs(const ParamValues& params) {
+FramebufferNeeds lit_scene_needs(const ParamValues&) {
   FramebufferNeeds needs;
   needs.depth_bits = 24;
-  needs.glsl = params.text("shading") == "per_pixel";
+  // Whatever the shading: a window keeps its context, and switching to per_pixel there (or to a
+  // variant that uses it) must not need another one.
+  needs.glsl = true;
   return needs;
 }
 

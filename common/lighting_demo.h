@@ -23,7 +23,7 @@ ParamSpec slices_param(int default_value);
 lighting::SpecularTerm specular_term(const ParamValues& params);
 // reflection=phong needs shading=per_pixel: fixed-function GL has only Blinn's term.
 void validate_shading(const ParamValues& params);
-// A depth buffer for the spheres; GLSL when the shader draws.
+// A depth buffer for the spheres, and GLSL (GL 2.0) for the per-pixel shader.
 FramebufferNeeds lit_scene_needs(const ParamValues& params);
 
 class Shading {
