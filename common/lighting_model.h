@@ -24,10 +24,13 @@
 // - 0^0 = 1 (spot exponent 0 at the cone's edge, shininess 0 where n.h = 0), as Mesa computes it.
 // - Attenuation 1 / (kc + kl d + kq d^2) for positional lights only (w != 0); a zero denominator
 //   (kc = 0 and the light on the surface, or all three 0) counts as 1e-30, so the light saturates.
-// - Spot: (-l.s)^t where -l.s >= cos(cutoff), 0 outside the cone, 1 for cutoff 180 (no spot). It
-//   applies to directional lights too (the specification does not exclude them; Mesa agrees).
+// - Spot: (-l.s)^t where -l.s >= cos(cutoff), 0 outside the cone, 1 for cutoff 180 (no spot);
+//   cutoff 0 lights the axis only, cutoff 90 the hemisphere including its rim (cos 90 = 0
+//   exactly). It applies to directional lights too (the specification does not exclude them;
+//   Mesa agrees). A positional light is at P/w.
 // - Shininess and spot exponent are used as given; GL itself accepts only 0..128 (the demos
 //   reject other values as usage errors), cutoff only 0..90 or 180.
+// docs/lighting.md tables these cases against what fixed-function GL on llvmpipe does.
 #pragma once
 #include <array>
 #include <glm/glm.hpp>
