@@ -60,6 +60,32 @@ void register_goldens(const std::string& backend) {
   }
 }
 
+// The default tolerance is as tight as the measurements allow (docs/tolerances.md): a frame off by
+// 1 LSB everywhere passes, a single pixel off by 2 LSB fails.
+void register_tolerance_checks() {
+  testing::RegisterTest("Tolerance", "DefaultAllowsOneLsbAndNoPixelBeyond", nullptr, nullptr, __FILE__, __LINE__,
+                        []() -> testing::Test* {
+    struct T : testing::Test {
+      void TestBody() override {
+        const Tolerance t = tolerance_for(paths.golden_dir + "/tolerances.json", "no_such_demo", "no_such_variant");
+        Image golden;
+        golden.width = golden.height = kGoldenSize;
+        golden.rgb.assign(size_t(kGoldenSize) * kGoldenSize * 3, 128);
+        Image off_by_one = golden;
+        for (auto& c : off_by_one.rgb) c = 129;
+        EXPECT_TRUE(compare_images(off_by_one, golden, t).passed);
+        Image one_pixel_off = golden;
+        one_pixel_off.pixel(17, 200)[1] = 130;
+        const CompareResult r = compare_images(one_pixel_off, golden, t);
+        EXPECT_FALSE(r.passed);
+        EXPECT_EQ(r.failing_pixels, 1);
+        EXPECT_EQ(r.max_error_lsb, 2);
+      }
+    };
+    return new T;
+  });
+}
+
 struct WrongRender {
   std::string demo, variant, why;
   std::vector<std::string> settings;
@@ -158,7 +184,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (!backend.empty()) register_goldens(backend);
-    if (!wrong_renders.empty()) register_wrong_renders(wrong_renders);
+    if (!wrong_renders.empty()) {
+      register_wrong_renders(wrong_renders);
+      register_tolerance_checks();
+    }
   } catch (const std::exception& e) {
     std::cerr << "golden_tests: error: " << e.what() << "\n";
     return 1;
