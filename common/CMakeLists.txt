@@ -8,7 +8,7 @@ target_include_directories(cglab_params PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(cglab_image STATIC image.cpp)
 target_link_libraries(cglab_image PUBLIC cglab_params PNG::PNG)
 
-add_library(cglab_core STATIC run_demo.cpp scene.cpp backends.cpp gl.cpp gl_choices.cpp
+add_library(cglab_core STATIC run_demo.cpp scene.cpp backends.cpp gl.cpp gl_choices.cpp view.cpp
             lighting_model.cpp lighting_gl.cpp lighting_check.cpp lit_geometry.cpp shader.cpp phong_shader.cpp
             lighting_demo.cpp)
 # Where load_program finds shaders unless $CGLAB_SHADER_DIR names another folder.

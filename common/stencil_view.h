@@ -1,5 +1,6 @@
-// The 8-bit stencil buffer made visible by GL itself: one full-screen pass per stencil value v,
-// each drawn only where glStencilFunc(GL_EQUAL, v, 0xFF) lets it through, in v's colour.
+// The 8-bit stencil buffer made visible by GL itself: one full-screen pass per stencil value v
+// the buffer holds, each drawn only where glStencilFunc(GL_EQUAL, v, 0xFF) lets it through, in v's
+// colour.
 //
 // The colour ramp counts in steps away from 0 in both directions, modulo 256: 0 is black,
 // 1, 2, ... `levels` grey from dark up to white, and 255, 254, ... (that is -1, -2, ... modulo
@@ -8,6 +9,7 @@
 #pragma once
 #include <algorithm>
 #include <cstdlib>
+#include <vector>
 
 #include "gl.h"
 
@@ -41,7 +43,16 @@ inline void draw_stencil_values(int levels) {
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_STENCIL_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  // One full-screen pass per value the buffer holds (not all 256): read back which values occur.
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  std::vector<GLubyte> stencil(size_t(viewport[2]) * viewport[3]);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(viewport[0], viewport[1], viewport[2], viewport[3], GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+  bool present[256] = {};
+  for (GLubyte s : stencil) present[s] = true;
   for (int v = 0; v <= 255; ++v) {
+    if (!present[v]) continue;
     glStencilFunc(GL_EQUAL, v, 0xFF);
     const Rgb c = ramp_colour(v, levels);
     glColor3f(c.r, c.g, c.b);

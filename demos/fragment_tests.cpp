@@ -17,6 +17,7 @@
 // here it changes no pixel.
 #include "demo.h"
 #include "stencil_view.h"
+#include "view.h"
 
 namespace {
 
@@ -75,9 +76,7 @@ void draw_probe(float z) {
 
 // The scissor box's inner edges (its top row and right column, two pixels wide), in pixels.
 void draw_scissor_outline(int width, int height, int right, int top) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
+  cglab::use_pixel_ortho(width, height);
   glColor3f(1.0f, 0.9f, 0.1f);
   glRecti(0, top - 2, right, top);
   glRecti(right - 2, 0, right, top);
@@ -124,11 +123,7 @@ class FragmentTests final : public cglab::Demo {
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
     const float aspect = float(f.width) / float(f.height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-aspect, aspect, -1, 1, -1, 1);  // looks down -z: a larger z is nearer
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    cglab::use_aspect_ortho(f.width, f.height);  // a larger z is nearer
     const bool depth_test = p.on("depth_test");
 
     // The scene the probe meets: background (far), the stencil stripe, the occluder (near).

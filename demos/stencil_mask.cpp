@@ -10,6 +10,7 @@
 
 #include "demo.h"
 #include "gl_choices.h"
+#include "view.h"
 
 namespace {
 
@@ -96,11 +97,7 @@ class StencilMask final : public cglab::Demo {
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
     const float aspect = float(f.width) / float(f.height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-aspect, aspect, -1, 1, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    cglab::use_aspect_ortho(f.width, f.height);
 
     // Pass 1: the mask. Only the stencil buffer is written: 1 inside the star, 0 elsewhere.
     glEnable(GL_STENCIL_TEST);

@@ -17,6 +17,7 @@
 #include "demo.h"
 #include "gl_choices.h"
 #include "stencil_view.h"
+#include "view.h"
 
 namespace {
 
@@ -98,11 +99,7 @@ class StencilOps final : public cglab::Demo {
     const cglab::ParamValues& p = f.params;
     const float aspect = float(f.width) / float(f.height);
     const int levels = p.integer("levels");
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-aspect, aspect, -1, 1, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    cglab::use_aspect_ortho(f.width, f.height);
 
     // Pass 1: the start values, in the stencil buffer and (same ramp) in the colour buffer.
     glStencilMask(0xFF);

@@ -23,6 +23,7 @@
 
 #include "demo.h"
 #include "errors.h"
+#include "view.h"
 
 namespace {
 
@@ -207,11 +208,7 @@ void draw_label(const std::string& text, double right, double bottom, double siz
 // A log-log plot: measured minimal separations (white) over the predicted Δz for 16/24/32 bits.
 void draw_plot(const PlanePair& scene, int bits, const std::vector<std::pair<double, double>>& measured, int width,
                int height) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  cglab::use_pixel_ortho(width, height);
   const double label = std::max(6.0, height / 28.0);
   const PlotArea area{label * 3, label * 2, width - label * 3.6, height - label * 2.6};
   glLineWidth(1);
