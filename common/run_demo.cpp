@@ -111,8 +111,6 @@ class Program {
     return render();
   }
 
-  const DemoInfo& info() const { return info_; }
-
  private:
   int find_variant(const std::string& name) const {
     if (name.empty()) return 0;
@@ -150,6 +148,7 @@ class Program {
     } else {
       run_window(scene, time);
       if (!frame_) return 0;  // closed before any frame was kept
+      render_ms = window_render_ms_;  // of the last frame drawn
     }
     int status = 0;
     if (!options_.out.empty()) write_png_atomic(*frame_, options_.out);
@@ -213,7 +212,12 @@ class Program {
   class Session final : public WindowSession {
    public:
     Session(Program& program, Scene& scene) : program_(program), scene_(scene) {}
-    void draw(double time) override { scene_.draw(time); }
+    void draw(double time) override {
+      const auto t0 = Clock::now();
+      scene_.draw(time);
+      glFinish();
+      program_.window_render_ms_ = ms_since(t0);
+    }
     void capture() override {
       program_.frame_ = scene_.read();
       program_.metrics_ = scene_.metrics();
@@ -324,6 +328,7 @@ class Program {
   int variant_ = 0;
   std::string backend_;
   std::optional<Image> frame_;
+  double window_render_ms_ = 0;
   Metrics metrics_;
 };
 
