@@ -123,7 +123,7 @@ void register_wrong_renders(const std::string& file) {
         int n;
         void TestBody() override {
           const std::string png = out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(n) + ".png";
-          render(paths, RenderJob{w.demo, w.variant, "osmesa", w.settings, png});
+          render(paths, RenderJob{w.demo, w.variant, golden_backend(paths), w.settings, png});
           const Check c = check(paths, w.demo, w.variant, png);
           ASSERT_TRUE(c.result) << c.problem;
           EXPECT_FALSE(c.result->passed) << w.demo << "/" << w.variant << " with a wrong render (" << w.why

@@ -2,9 +2,10 @@
 // OpenImageIO once for all comparisons.
 //   gallery: render on the given backends, compare with the goldens, write index.html, report.json
 //            and a summary table; exit 1 when any image differs.
-//   golden:  render on osmesa and rewrite only the goldens that are missing or fail (never in CI).
+//   golden:  render on osmesa (egl without OSMesa) and rewrite only the goldens that are missing or fail (never in CI).
 //   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, and the cost of a
-//            render process against a bare OSMesa program into <out>/process.csv.
+//            render process against a bare OSMesa program into <out>/process.csv (the programs
+//            take turns run by run).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -174,7 +175,7 @@ int golden(const Paths& paths, const std::string& out) {
     return 2;
   }
   int written = 0, errors = 0;
-  for (const Entry& e : render_all(paths, {"osmesa"}, out)) {
+  for (const Entry& e : render_all(paths, {golden_backend(paths)}, out)) {
     if (!e.render_error.empty()) {
       std::cerr << e.demo << "/" << e.variant << ": " << e.render_error << "\n";
       ++errors;
@@ -220,32 +221,37 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
     write_text_atomic(out + "/" + demo + ".csv", csv.str());
     std::cout << "== " << demo << "\n" << csv.str();
   }
-  // The cost of one headless render process, start to PNG written, against the bare baseline.
+  // The cost of one headless render process, start to PNG written, against the bare OSMesa
+  // baseline. The programs take turns, so a change in the machine's load hits all of them alike.
   const std::string png = out + "/process.png", size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
-  const std::string demo = paths.bin_dir + "/" + demos(paths).front();
-  std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
-      {"bare_osmesa", {bare_osmesa, png + ".raw"}},
-      {"osmesa", {demo, "--backend", "osmesa", "--size", size, "--out", png}},
-      {"egl", {demo, "--backend", "egl", "--size", size, "--out", png}}};
+  const std::string demo = demos(paths).front();
+  std::vector<std::pair<std::string, std::vector<std::string>>> commands;
+  if (std::filesystem::exists(bare_osmesa)) commands.push_back({"bare_osmesa", {bare_osmesa, png + ".raw"}});
+  for (const auto& backend : backends(paths, demo)) {
+    if (backend == "window") continue;
+    commands.push_back({demo + " " + backend, {paths.bin_dir + "/" + demo, "--backend", backend, "--size", size,
+                                               "--out", png}});
+  }
+  std::vector<std::vector<double>> ms(commands.size());
+  for (int i = 0; i < runs; ++i) {
+    for (size_t c = 0; c < commands.size(); ++c) {
+      const ProcessResult r = run_process(commands[c].second);
+      if (r.exit_code != 0) throw RuntimeError(commands[c].first + " failed: " + r.err);
+      ms[c].push_back(r.wall_ms);
+    }
+  }
   std::ostringstream csv;
   csv << "program,runs,median_ms,min_ms,ratio_to_bare\n";
-  double bare = 0;
-  for (const auto& [name, argv] : commands) {
-    std::vector<double> ms;
-    for (int i = 0; i < runs; ++i) {
-      const ProcessResult r = run_process(argv);
-      if (r.exit_code != 0) throw RuntimeError(name + " failed: " + r.err);
-      ms.push_back(r.wall_ms);
-    }
-    const double m = median(ms);
-    if (name == "bare_osmesa") bare = m;
-    csv << name << "," << runs << "," << m << "," << *std::min_element(ms.begin(), ms.end()) << "," << m / bare
-        << "\n";
+  const double bare = commands.front().first == "bare_osmesa" ? median(ms.front()) : 0;
+  for (size_t c = 0; c < commands.size(); ++c) {
+    const double m = median(ms[c]);
+    csv << commands[c].first << "," << runs << "," << m << "," << *std::min_element(ms[c].begin(), ms[c].end())
+        << "," << (bare > 0 ? std::to_string(m / bare) : std::string()) << "\n";
   }
   std::filesystem::remove(png);
   std::filesystem::remove(png + ".raw");
   write_text_atomic(out + "/process.csv", csv.str());
-  std::cout << "== render process (" << demos(paths).front() << ", " << size << ")\n" << csv.str();
+  std::cout << "== render process (" << demo << ", " << size << ")\n" << csv.str();
   return 0;
 }
 
@@ -270,7 +276,7 @@ int main(int argc, char** argv) {
   std::string bare;
   int runs = 21;
   auto* bench_cmd = app.add_subcommand("bench", "every demo's --bench, and the render-process cost");
-  bench_cmd->add_option("--bare-osmesa", bare, "the bare OSMesa baseline program")->required();
+  bench_cmd->add_option("--bare-osmesa", bare, "the bare OSMesa baseline program (left out where not built)");
   bench_cmd->add_option("--runs", runs, "process runs per program")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);

@@ -44,6 +44,13 @@ std::vector<std::string> backends(const Paths& paths, const std::string& demo) {
   return ask(paths, demo, "--list-backends");
 }
 
+std::string golden_backend(const Paths& paths) {
+  for (const auto& b : backends(paths, demos(paths).at(0))) {
+    if (b != "window") return b;  // --list-backends lists osmesa before egl
+  }
+  throw RuntimeError("no headless backend was built");
+}
+
 std::string golden_path(const Paths& paths, const std::string& demo, const std::string& variant) {
   return paths.golden_dir + "/" + demo + "/" + variant + ".png";
 }

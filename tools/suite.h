@@ -40,6 +40,8 @@ constexpr int kWindowFrames = 3;
 std::vector<std::string> demos(const Paths& paths);
 std::vector<std::string> variants(const Paths& paths, const std::string& demo);
 std::vector<std::string> backends(const Paths& paths, const std::string& demo);
+// The backend goldens are rendered on: osmesa, or egl where OSMesa is not built (Mesa >= 25.1).
+std::string golden_backend(const Paths& paths);
 std::string golden_path(const Paths& paths, const std::string& demo, const std::string& variant);
 
 // Renders at the golden size (a window for kWindowFrames frames). Throws RuntimeError on failure.
