@@ -30,21 +30,30 @@ std::string first_line(const std::string& log) {
   return "(empty info log)";
 }
 
+// Empty when `status` (GL_COMPILE_STATUS, GL_LINK_STATUS) is GL_TRUE, else the info log's first
+// line: get_iv and get_info_log are glGetShaderiv and glGetShaderInfoLog, or the program's.
+template <typename GetIv, typename GetInfoLog>
+std::string failure(GLuint object, GLenum status, GetIv get_iv, GetInfoLog get_info_log) {
+  GLint ok = GL_FALSE;
+  get_iv(object, status, &ok);
+  if (ok == GL_TRUE) return "";
+  GLint length = 0;
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(size_t(std::max(length, 1)), '\0');
+  get_info_log(object, GLsizei(log.size()), nullptr, log.data());
+  return first_line(log.data());
+}
+
 GLuint compile(GLenum stage, const std::string& path) {
   const std::string source = read_text(path);
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(size_t(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+  const std::string error = failure(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog);
+  if (!error.empty()) {
     glDeleteShader(shader);
-    throw RuntimeError(path + " does not compile: " + first_line(log.data()));
+    throw RuntimeError(path + " does not compile: " + error);
   }
   return shader;
 }
@@ -72,15 +81,10 @@ GLuint load_program(const std::string& vertex_file, const std::string& fragment_
   glLinkProgram(program);
   glDeleteShader(vertex);  // the program keeps them while attached
   glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(size_t(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+  const std::string error = failure(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog);
+  if (!error.empty()) {
     glDeleteProgram(program);
-    throw RuntimeError(dir + "/" + vertex_file + " + " + fragment_file + " do not link: " + first_line(log.data()));
+    throw RuntimeError(dir + "/" + vertex_file + " + " + fragment_file + " do not link: " + error);
   }
   return program;
 }
