@@ -47,19 +47,9 @@ Mesh sphere_mesh(int slices, int stacks, double open_degrees) {
 
 Mesh square_mesh(int cells) {
   Mesh mesh;
-  const auto add = [&](int i, int j) {
+  for_each_cell_corner(0, cells, 0, cells, [&](int i, int j) {
     add_vertex(mesh, -1 + 2.0 * i / cells, -1 + 2.0 * j / cells, 0, 0, 0, 1);
-  };
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      add(i, j);
-      add(i + 1, j);
-      add(i + 1, j + 1);
-      add(i, j);
-      add(i + 1, j + 1);
-      add(i, j + 1);
-    }
-  }
+  });
   return mesh;
 }
 
@@ -68,7 +58,12 @@ void draw_mesh(const Mesh& mesh) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
   glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+  if (!mesh.colours.empty()) {
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, mesh.colours.data());
+  }
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh.positions.size() / 3));
+  glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }

@@ -14,6 +14,7 @@
 #include "image.h"
 #include "lighting_check.h"
 #include "lighting_model.h"
+#include "lit_geometry.h"
 
 namespace cglab::testing {
 
@@ -93,39 +94,19 @@ using ColourField = std::function<glm::dvec4(const glm::dvec2&)>;
 // Positions are divided by `shrink`, for a modelview glScale(shrink) to restore them.
 inline void draw_pixel_grid(int width, int height, const NormalField& normal, const ColourField& colour = nullptr,
                             double shrink = 1) {
-  std::vector<GLfloat> positions, normals, colours;
-  const auto add = [&](int i, int j) {
+  Mesh grid;
+  for_each_cell_corner(-1, width, -1, height, [&](int i, int j) {
     const glm::dvec2 p = pixel_centre(i, j, width, height);
     const glm::dvec3 n = normal(p);
-    positions.insert(positions.end(), {GLfloat(p.x / shrink), GLfloat(p.y / shrink), GLfloat(kGridZ / shrink)});
-    normals.insert(normals.end(), {GLfloat(n.x), GLfloat(n.y), GLfloat(n.z)});
+    grid.positions.insert(grid.positions.end(),
+                          {GLfloat(p.x / shrink), GLfloat(p.y / shrink), GLfloat(kGridZ / shrink)});
+    grid.normals.insert(grid.normals.end(), {GLfloat(n.x), GLfloat(n.y), GLfloat(n.z)});
     if (colour) {
       const glm::dvec4 c = colour(p);
-      colours.insert(colours.end(), {GLfloat(c.r), GLfloat(c.g), GLfloat(c.b), GLfloat(c.a)});
+      grid.colours.insert(grid.colours.end(), {GLfloat(c.r), GLfloat(c.g), GLfloat(c.b), GLfloat(c.a)});
     }
-  };
-  for (int j = -1; j < height; ++j) {
-    for (int i = -1; i < width; ++i) {
-      add(i, j);
-      add(i + 1, j);
-      add(i + 1, j + 1);
-      add(i, j);
-      add(i + 1, j + 1);
-      add(i, j + 1);
-    }
-  }
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, positions.data());
-  glNormalPointer(GL_FLOAT, 0, normals.data());
-  if (colour) {
-    glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(4, GL_FLOAT, 0, colours.data());
-  }
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(positions.size() / 3));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  });
+  draw_mesh(grid);
 }
 
 struct GridError {
@@ -165,5 +146,47 @@ inline GridError compare_grid(const Image& frame, const lighting::LightingState&
 
 // A field of normals that tilt like a sphere's towards the edges (unit length).
 inline glm::dvec3 domed_normal(const glm::dvec2& p) { return glm::normalize(glm::dvec3(0.7 * p, 1)); }
+
+// The tests' starting point: GL_LIGHT0 alone at `position`, a coloured specular material, S = 24.
+inline lighting::LightingState one_light(const glm::dvec4& position,
+                                         lighting::SpecularTerm term = lighting::SpecularTerm::blinn) {
+  lighting::LightingState s;
+  s.specular_term = term;
+  s.lights[0].enabled = true;
+  s.lights[0].position = position;
+  s.front.specular = {0.9, 0.8, 0.7, 1};
+  s.front.shininess = 24;
+  return s;
+}
+
+// All eight lights on, positional and directional in turn, of different colours: their sum.
+inline void enable_eight_lights(lighting::LightingState& s) {
+  for (int i = 0; i < 8; ++i) {
+    lighting::Light& l = s.lights[i];
+    l.enabled = true;
+    const double a = i * 0.785;
+    l.position = i % 2 ? glm::dvec4(std::cos(a), std::sin(a), 1.5, 0) : glm::dvec4(std::cos(a), std::sin(a), -1.5, 1);
+    l.diffuse = {0.12 * (1 + i % 3), 0.1 * (1 + (i + 1) % 3), 0.08 * (1 + (i + 2) % 3), 1};
+    l.specular = {0.2, 0.15, 0.1, 1};
+    l.ambient = {0.02, 0.02, 0.03, 1};
+  }
+}
+
+// GL_COLOR_MATERIAL with glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE): `render` draws the
+// grid with a colour per vertex; each pixel against the reference whose front ambient and diffuse
+// colour is that vertex's glColor.
+inline GridError color_material_error(const lighting::LightingState& s,
+                                      const std::function<Image(const ColourField&)>& render) {
+  const ColourField colour = [](const glm::dvec2& p) { return glm::dvec4(0.5 + 0.5 * p.x, 0.5 - 0.5 * p.y, 0.3, 1); };
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  const Image frame = render(colour);
+  glDisable(GL_COLOR_MATERIAL);
+  return compare_grid(frame, s, domed_normal, true, [&](const glm::dvec2& p) {
+    lighting::LightingState tracked = s;
+    tracked.front.ambient = tracked.front.diffuse = colour(p);
+    return tracked;
+  });
+}
 
 }  // namespace cglab::testing

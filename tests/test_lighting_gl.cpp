@@ -8,6 +8,7 @@
 #include "gl_test_context.h"
 #include "lighting_gl.h"
 #include "lighting_scene.h"
+#include "scene.h"
 
 namespace cglab {
 namespace {
@@ -32,18 +33,9 @@ struct Grid {
     draw_pixel_grid(kSize, kSize, normal, colour);
     glFrontFace(GL_CCW);
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    return read_color_buffer(kSize, kSize);
+    return read_frame(kSize, kSize);
   }
 };
-
-LightingState one_light(const glm::dvec4& position) {
-  LightingState s;
-  s.lights[0].enabled = true;
-  s.lights[0].position = position;
-  s.front.specular = {0.9, 0.8, 0.7, 1};
-  s.front.shininess = 24;
-  return s;
-}
 
 void expect_matches(const Image& frame, const LightingState& state, const NormalField& normal,
                     bool front_facing = true) {
@@ -139,15 +131,7 @@ TEST(LightingGL, EightLightsSum) {
   LightingState s;
   s.front.specular = {0.5, 0.5, 0.5, 1};
   s.front.shininess = 16;
-  for (int i = 0; i < 8; ++i) {
-    Light& l = s.lights[i];
-    l.enabled = true;
-    const double a = i * 0.785;
-    l.position = i % 2 ? glm::dvec4(std::cos(a), std::sin(a), 1.5, 0) : glm::dvec4(std::cos(a), std::sin(a), -1.5, 1);
-    l.diffuse = {0.12 * (1 + i % 3), 0.1 * (1 + (i + 1) % 3), 0.08 * (1 + (i + 2) % 3), 1};
-    l.specular = {0.2, 0.15, 0.1, 1};
-    l.ambient = {0.02, 0.02, 0.03, 1};
-  }
+  enable_eight_lights(s);
   expect_matches(grid.render(s, domed_normal), s, domed_normal);
 }
 
@@ -183,17 +167,9 @@ TEST(LightingGL, OneSidedLightingLightsBackFacesLikeFrontFaces) {
 
 TEST(LightingGL, ColorMaterialTracksGlColor) {
   Grid grid;
-  LightingState s = one_light({1, 0.5, 2, 0});
-  const ColourField colour = [](const glm::dvec2& p) { return glm::dvec4(0.5 + 0.5 * p.x, 0.5 - 0.5 * p.y, 0.3, 1); };
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
-  const Image frame = grid.render(s, domed_normal, false, colour);
-  glDisable(GL_COLOR_MATERIAL);
-  const GridError e = compare_grid(frame, s, domed_normal, true, [&](const glm::dvec2& p) {
-    LightingState tracked = s;
-    tracked.front.ambient = tracked.front.diffuse = colour(p);
-    return tracked;
-  });
+  const LightingState s = one_light({1, 0.5, 2, 0});
+  const GridError e =
+      color_material_error(s, [&](const ColourField& colour) { return grid.render(s, domed_normal, false, colour); });
   EXPECT_LE(e.max_lsb, kTolerance) << e.describe();
 }
 
@@ -230,7 +206,7 @@ struct ScaledGrid : Grid {
     glScaled(scale, scale, scale);
     draw_pixel_grid(kSize, kSize, object_normal, nullptr, scale);
     if (mode != GL_NONE) glDisable(mode);
-    return read_color_buffer(kSize, kSize);
+    return read_frame(kSize, kSize);
   }
 };
 

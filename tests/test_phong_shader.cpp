@@ -17,6 +17,7 @@
 #include "lit_geometry.h"
 #include "lighting_scene.h"
 #include "phong_shader.h"
+#include "scene.h"
 #include "shader.h"
 
 namespace cglab {
@@ -123,16 +124,6 @@ LightingState scaled_lights(LightingState s, double scale) {
   return s;
 }
 
-LightingState one_light(const glm::dvec4& position, SpecularTerm term) {
-  LightingState s;
-  s.specular_term = term;
-  s.lights[0].enabled = true;
-  s.lights[0].position = position;
-  s.front.specular = {0.9, 0.8, 0.7, 1};
-  s.front.shininess = 24;
-  return s;
-}
-
 void expect_matches(const Image& frame, const LightingState& state, const NormalField& normal,
                     bool front_facing = true) {
   const GridError e = compare_grid(frame, state, normal, front_facing);
@@ -160,15 +151,7 @@ TEST_P(PhongShaderBothTerms, LightTypesMatchTheReference) {
   spot.lights[0].spot_exponent = 12;
   cases.push_back(spot);
   LightingState eight = one_light({0, 0, 1, 0}, GetParam());
-  for (int i = 0; i < 8; ++i) {
-    Light& l = eight.lights[i];
-    l.enabled = true;
-    const double a = i * 0.785;
-    l.position = i % 2 ? glm::dvec4(std::cos(a), std::sin(a), 1.5, 0) : glm::dvec4(std::cos(a), std::sin(a), -1.5, 1);
-    l.diffuse = {0.12 * (1 + i % 3), 0.1 * (1 + (i + 1) % 3), 0.08 * (1 + (i + 2) % 3), 1};
-    l.specular = {0.2, 0.15, 0.1, 1};
-    l.ambient = {0.02, 0.02, 0.03, 1};
-  }
+  enable_eight_lights(eight);
   cases.push_back(eight);
   for (size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE("case " + std::to_string(i));
@@ -193,16 +176,8 @@ TEST_P(PhongShaderBothTerms, TwoSidedAndOneSidedBackFaces) {
 TEST_P(PhongShaderBothTerms, ColorMaterialTracksGlColor) {
   ShadedGrid grid;
   const LightingState s = one_light({1, 0.5, 2, 0}, GetParam());
-  const ColourField colour = [](const glm::dvec2& p) { return glm::dvec4(0.5 + 0.5 * p.x, 0.5 - 0.5 * p.y, 0.3, 1); };
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
-  const Image frame = grid.render(s, domed_normal, false, colour);
-  glDisable(GL_COLOR_MATERIAL);
-  const GridError e = compare_grid(frame, s, domed_normal, true, [&](const glm::dvec2& p) {
-    LightingState tracked = s;
-    tracked.front.ambient = tracked.front.diffuse = colour(p);
-    return tracked;
-  });
+  const GridError e =
+      color_material_error(s, [&](const ColourField& colour) { return grid.render(s, domed_normal, false, colour); });
   EXPECT_LE(e.max_lsb, kTolerance) << e.describe();
 }
 
@@ -276,9 +251,7 @@ TEST(PhongShader, TessellatedSphereMatchesTheReferenceAwayFromTheSilhouette) {
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(-1, 1, -1, 1, 0.5, 10);
+  set_grid_projection();
   apply_lighting_state(s);
   const glm::dvec3 centre(0.05, -0.03, -3);
   glTranslated(centre.x, centre.y, centre.z);
@@ -288,7 +261,7 @@ TEST(PhongShader, TessellatedSphereMatchesTheReferenceAwayFromTheSilhouette) {
   glUseProgram(0);
   SphereProbe probe{centre, 0.8, lighting::read_lighting_state()};
   probe.state.specular_term = SpecularTerm::phong;
-  const ReferenceError e = sphere_reference_error(read_color_buffer(128, 128), {-1, 1, -1, 1}, {probe}, 0.9);
+  const ReferenceError e = sphere_reference_error(read_frame(128, 128), kGridView, {probe}, 0.9);
   EXPECT_GT(e.pixels, 6000);  // the disc of radius 0.72: about 6650 pixels
   EXPECT_LE(e.max_lsb, kTolerance);
 }
