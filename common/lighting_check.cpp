@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gl.h"
-
 namespace cglab {
 
 namespace {
@@ -41,21 +39,6 @@ ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
   }
   error.rms_lsb = error.pixels ? std::sqrt(sum_squares / (3.0 * double(error.pixels))) : 0;
   return error;
-}
-
-Image read_color_buffer(int width, int height) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgb.resize(size_t(width) * height * 3);
-  std::vector<std::uint8_t> bottom_up(image.rgb.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  const size_t row = size_t(width) * 3;
-  for (int y = 0; y < height; ++y) {
-    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
-  }
-  return image;
 }
 
 }  // namespace cglab

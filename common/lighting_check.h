@@ -36,7 +36,4 @@ struct ReferenceError {
 ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
                                       const std::vector<SphereProbe>& spheres, double inner_fraction);
 
-// The current colour buffer, rows top to bottom.
-Image read_color_buffer(int width, int height);
-
 }  // namespace cglab

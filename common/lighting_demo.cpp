@@ -6,8 +6,11 @@
 
 #include "errors.h"
 #include "lighting_gl.h"
+#include "scene.h"
 
 namespace cglab {
+
+namespace {
 
 ParamSpec shading_param(const std::string& default_value) {
   return ParamSpec::choice("shading", default_value, {{"gouraud", 0}, {"per_pixel", 1}},
@@ -19,9 +22,17 @@ ParamSpec reflection_param(const std::string& default_value) {
                            "specular term: blinn (h.N)^S as GL computes it, phong (r.a)^S (needs per_pixel)");
 }
 
+}  // namespace
+
 ParamSpec slices_param(int default_value) {
   return ParamSpec::integral("slices", default_value, 4, 256,
                              "tessellation: sphere slices around (stacks = slices/2), wall quads per side");
+}
+
+std::vector<ParamSpec> with_lit_scene_params(std::vector<ParamSpec> own, const std::string& default_shading,
+                                             int default_slices) {
+  own.insert(own.end(), {shading_param(default_shading), reflection_param("blinn"), slices_param(default_slices)});
+  return own;
 }
 
 lighting::SpecularTerm specular_term(const ParamValues& params) {
@@ -46,10 +57,16 @@ FramebufferNeeds lit_scene_needs(const ParamValues&) {
 void Shading::begin(const ParamValues& params) {
   if (params.text("shading") != "per_pixel") {
     glUseProgram(0);
+    term_ = lighting::SpecularTerm::blinn;
     return;
   }
+  use(specular_term(params));
+}
+
+void Shading::use(lighting::SpecularTerm term) {
   if (!shader_) shader_ = std::make_unique<PhongShader>();
-  shader_->use(specular_term(params));
+  shader_->use(term);
+  term_ = term;
 }
 
 void Shading::end() { glUseProgram(0); }
@@ -81,9 +98,12 @@ void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radiu
   glPopMatrix();
 }
 
-void draw_wall(const Mesh& square, const OrthoView& view, double z) {
+void draw_wall(const Mesh& square, const OrthoView& view, const GLfloat (&colour)[4]) {
+  const GLfloat black[4] = {0, 0, 0, 1};
+  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colour);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, black);
   glPushMatrix();
-  glTranslated((view.left + view.right) / 2, (view.bottom + view.top) / 2, z);
+  glTranslated((view.left + view.right) / 2, (view.bottom + view.top) / 2, kWallZ);
   glScaled((view.right - view.left) / 2, (view.top - view.bottom) / 2, 1);  // keeps the normal (0,0,1)
   draw_mesh(square);
   glPopMatrix();
@@ -101,14 +121,32 @@ void draw_light_marker(const glm::dvec3& position) {
   glEnd();
 }
 
-SphereProbe probe_sphere(const glm::dvec3& centre, double radius, const ParamValues& params) {
-  SphereProbe probe{centre, radius, lighting::read_lighting_state()};
-  probe.state.specular_term = specular_term(params);
-  return probe;
+void LitScene::begin(const Frame& frame) {
+  const double aspect = double(frame.width) / frame.height;
+  view_ = {-aspect, aspect, -1, 1};
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  spheres_.clear();
 }
 
-Metrics reference_metrics(const Frame& frame, const OrthoView& view, const std::vector<SphereProbe>& spheres) {
-  const ReferenceError e = sphere_reference_error(read_color_buffer(frame.width, frame.height), view, spheres, 0.9);
+void LitScene::end() {
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
+}
+
+void LitScene::draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
+  cglab::draw_sphere(unit_sphere, centre, radius);
+  SphereProbe probe{centre, radius, lighting::read_lighting_state()};
+  probe.state.specular_term = shading.term();
+  spheres_.push_back(probe);
+}
+
+Metrics LitScene::reference_metrics(const Frame& frame) const {
+  const ReferenceError e = sphere_reference_error(read_frame(frame.width, frame.height), view_, spheres_, 0.9);
   return {{"reference_max_error_lsb", e.max_lsb}, {"reference_rms_error_lsb", e.rms_lsb},
           {"reference_pixels", double(e.pixels)}};
 }

@@ -18,8 +18,6 @@
 
 namespace {
 
-constexpr double kWallZ = -6, kSphereZ = -5;
-
 class Attenuation final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
@@ -38,17 +36,18 @@ class Attenuation final : public cglab::Demo {
              {"close_light_gouraud", "the same per vertex on a wall of 8 x 8 quads: the spot is lost between vertices",
               {{"light_x", "0.1"}, {"light_y", "0.35"}, {"light_z", "-5.85"}, {"epsilon", "0.1"},
                {"intensity", "1"}, {"slices", "8"}}}},
-            {ParamSpec::choice("attenuation", "lecture", {{"none", 0}, {"lecture", 1}, {"gl", 2}},
-                               "none: kc=1 kl=0 kq=0; lecture: 1/(c+eps); gl: 1/(kc + kl d + kq d^2)"),
-             ParamSpec::number("epsilon", 0.5, 0.01, 10, "the lecture's eps (kc = eps, kl = 1)"),
-             ParamSpec::number("kc", 1, 0, 10, "gl: GL_CONSTANT_ATTENUATION"),
-             ParamSpec::number("kl", 0, 0, 10, "gl: GL_LINEAR_ATTENUATION"),
-             ParamSpec::number("kq", 0, 0, 10, "gl: GL_QUADRATIC_ATTENUATION"),
-             ParamSpec::number("intensity", 2.5, 0, 20, "I_in: the light's GL_DIFFUSE and GL_SPECULAR, grey"),
-             ParamSpec::number("light_x", -0.85, -3, 3, "light position (eye coordinates; the wall is at z = -6)"),
-             ParamSpec::number("light_y", 0.7, -3, 3, "light position"),
-             ParamSpec::number("light_z", -4.6, -5.99, 0, "light position (in front of the wall)"),
-             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(48)}};
+            cglab::with_lit_scene_params(
+                {ParamSpec::choice("attenuation", "lecture", {{"none", 0}, {"lecture", 1}, {"gl", 2}},
+                                   "none: kc=1 kl=0 kq=0; lecture: 1/(c+eps); gl: 1/(kc + kl d + kq d^2)"),
+                 ParamSpec::number("epsilon", 0.5, 0.01, 10, "the lecture's eps (kc = eps, kl = 1)"),
+                 ParamSpec::number("kc", 1, 0, 10, "gl: GL_CONSTANT_ATTENUATION"),
+                 ParamSpec::number("kl", 0, 0, 10, "gl: GL_LINEAR_ATTENUATION"),
+                 ParamSpec::number("kq", 0, 0, 10, "gl: GL_QUADRATIC_ATTENUATION"),
+                 ParamSpec::number("intensity", 2.5, 0, 20, "I_in: the light's GL_DIFFUSE and GL_SPECULAR, grey"),
+                 ParamSpec::number("light_x", -0.85, -3, 3, "light position (eye coordinates; the wall is at z = -6)"),
+                 ParamSpec::number("light_y", 0.7, -3, 3, "light position"),
+                 ParamSpec::number("light_z", -4.6, -5.99, 0, "light position (in front of the wall)")},
+                "gouraud", 48)};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
@@ -62,14 +61,7 @@ class Attenuation final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);
 
     const glm::dvec3 light(p.num("light_x"), p.num("light_y"), p.num("light_z"));
     const GLfloat position[4] = {GLfloat(light.x), GLfloat(light.y), GLfloat(light.z), 1};  // w = 1: a point light
@@ -87,35 +79,30 @@ class Attenuation final : public cglab::Demo {
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
     glEnable(GL_LIGHTING);
 
-    shading_.begin(p);
-    const GLfloat wall[4] = {0.55f, 0.55f, 0.6f, 1}, black[4] = {0, 0, 0, 1};
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, wall);
-    glMaterialfv(GL_FRONT, GL_SPECULAR, black);
-    cglab::draw_wall(mesh_.square(p.integer("slices")), view_, kWallZ);
+    scene_.shading.begin(p);
+    cglab::draw_wall(scene_.meshes.square(p.integer("slices")), scene_.view(), {0.55f, 0.55f, 0.6f, 1});
 
     const GLfloat sphere_colour[4] = {0.85f, 0.45f, 0.2f, 1}, white[4] = {0.6f, 0.6f, 0.6f, 1};
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, sphere_colour);
     glMaterialfv(GL_FRONT, GL_SPECULAR, white);
     glMaterialf(GL_FRONT, GL_SHININESS, 20);
-    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
-    spheres_.clear();
+    const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));
     for (int i = 0; i < 4; ++i) {
-      const glm::dvec3 centre((-0.6 + 0.4 * i) * aspect, -0.45, kSphereZ);
-      cglab::draw_sphere(sphere, centre, 0.2);
-      spheres_.push_back(cglab::probe_sphere(centre, 0.2, p));
+      scene_.draw_sphere(sphere, {(-0.6 + 0.4 * i) * scene_.aspect(), -0.45, cglab::kSphereZ}, 0.2);
     }
-    shading_.end();
+    scene_.shading.end();
     cglab::draw_light_marker(light);
-    glDisable(GL_DEPTH_TEST);
+    scene_.end();
   }
 
   // The factor 1/(kc + kl d + kq d^2) at each sphere's centre, nearest first.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    cglab::Metrics m = scene_.reference_metrics(f);
     const Factors k = factors(f.params);
-    const cglab::lighting::Light& light = spheres_.front().state.lights[0];
-    for (size_t i = 0; i < spheres_.size(); ++i) {
-      const double d = glm::length(glm::dvec3(light.position) - spheres_[i].centre);
+    const std::vector<cglab::SphereProbe>& spheres = scene_.spheres();
+    const cglab::lighting::Light& light = spheres.front().state.lights[0];
+    for (size_t i = 0; i < spheres.size(); ++i) {
+      const double d = glm::length(glm::dvec3(light.position) - spheres[i].centre);
       m.emplace_back("attenuation_sphere_" + std::to_string(i + 1), 1 / (k.constant + k.linear * d + k.quadratic * d * d));
     }
     return m;
@@ -133,10 +120,7 @@ class Attenuation final : public cglab::Demo {
     return {GLfloat(p.num("kc")), GLfloat(p.num("kl")), GLfloat(p.num("kq"))};
   }
 
-  cglab::Shading shading_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace

@@ -17,8 +17,6 @@
 
 namespace {
 
-constexpr double kWallZ = -6, kSphereZ = -5;
-
 class LightSources final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
@@ -34,17 +32,18 @@ class LightSources final : public cglab::Demo {
              {"spot_focused", "the same cone with t = 40: the intensity falls off towards the edge",
               {{"spot_exponent", "40"}}},
              {"spot_gouraud", "the spot lit per vertex on 8 x 8 quads: a ragged edge", {{"shading", "gouraud"}, {"slices", "8"}}}},
-            {ParamSpec::choice("type", "spot", {{"headlight", 0}, {"point", 1}, {"directional", 2}, {"spot", 3}},
-                               "the kind of light source"),
-             ParamSpec::number("light_x", -0.6, -3, 3, "point/spot: position (eye coordinates); directional: direction"),
-             ParamSpec::number("light_y", 0.6, -3, 3, "position or direction, y"),
-             ParamSpec::number("light_z", -3, -5.9, 3, "position or direction, z (the wall is at z = -6)"),
-             ParamSpec::number("spot_x", 0.05, -1, 1, "GL_SPOT_DIRECTION l_N: where on the wall the spot aims, x"),
-             ParamSpec::number("spot_y", -0.55, -1, 1, "where on the wall the spot aims, y"),
-             ParamSpec::number("spot_exponent", 2, 0, 128, "t: GL_SPOT_EXPONENT (GL accepts 0..128)"),
-             ParamSpec::number("spot_cutoff", 15, 0, 180, "GL_SPOT_CUTOFF in degrees: 0..90, or 180 for no spot"),
-             ParamSpec::number("shininess", 30, 0, 128, "S of the spheres"),
-             cglab::shading_param("per_pixel"), cglab::reflection_param("blinn"), cglab::slices_param(48)}};
+            cglab::with_lit_scene_params(
+                {ParamSpec::choice("type", "spot", {{"headlight", 0}, {"point", 1}, {"directional", 2}, {"spot", 3}},
+                                   "the kind of light source"),
+                 ParamSpec::number("light_x", -0.6, -3, 3, "point/spot: position (eye coordinates); directional: direction"),
+                 ParamSpec::number("light_y", 0.6, -3, 3, "position or direction, y"),
+                 ParamSpec::number("light_z", -3, -5.9, 3, "position or direction, z (the wall is at z = -6)"),
+                 ParamSpec::number("spot_x", 0.05, -1, 1, "GL_SPOT_DIRECTION l_N: where on the wall the spot aims, x"),
+                 ParamSpec::number("spot_y", -0.55, -1, 1, "where on the wall the spot aims, y"),
+                 ParamSpec::number("spot_exponent", 2, 0, 128, "t: GL_SPOT_EXPONENT (GL accepts 0..128)"),
+                 ParamSpec::number("spot_cutoff", 15, 0, 180, "GL_SPOT_CUTOFF in degrees: 0..90, or 180 for no spot"),
+                 ParamSpec::number("shininess", 30, 0, 128, "S of the spheres")},
+                "per_pixel", 48)};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
@@ -63,14 +62,7 @@ class LightSources final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();  // so GL_POSITION is given in eye coordinates: the eye is the origin
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);  // the modelview at identity: GL_POSITION is in eye coordinates, the eye is the origin
 
     const std::string& type = p.text("type");
     const glm::vec3 xyz(p.num("light_x"), p.num("light_y"), p.num("light_z"));
@@ -80,7 +72,7 @@ class LightSources final : public cglab::Demo {
     glLightfv(GL_LIGHT0, GL_POSITION, &position[0]);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, type == "headlight" ? GL_TRUE : GL_FALSE);
     if (type == "spot") {
-      const glm::vec3 target(p.num("spot_x") * aspect, p.num("spot_y"), kWallZ);
+      const glm::vec3 target(p.num("spot_x") * scene_.aspect(), p.num("spot_y"), cglab::kWallZ);
       const glm::vec3 direction = target - xyz;  // l_N; GL normalizes it
       glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, &direction[0]);
       glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, GLfloat(p.num("spot_exponent")));
@@ -93,39 +85,29 @@ class LightSources final : public cglab::Demo {
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
     glEnable(GL_LIGHTING);
 
-    shading_.begin(p);
-    const GLfloat wall[4] = {0.6f, 0.6f, 0.65f, 1}, black[4] = {0, 0, 0, 1};
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, wall);
-    glMaterialfv(GL_FRONT, GL_SPECULAR, black);
-    cglab::draw_wall(mesh_.square(p.integer("slices")), view_, kWallZ);
+    scene_.shading.begin(p);
+    cglab::draw_wall(scene_.meshes.square(p.integer("slices")), scene_.view(), {0.6f, 0.6f, 0.65f, 1});
 
     const GLfloat colours[3][4] = {{0.2f, 0.45f, 0.9f, 1}, {0.9f, 0.75f, 0.2f, 1}, {0.3f, 0.8f, 0.35f, 1}};
     const GLfloat white[4] = {0.8f, 0.8f, 0.8f, 1};
     glMaterialfv(GL_FRONT, GL_SPECULAR, white);
     glMaterialf(GL_FRONT, GL_SHININESS, GLfloat(p.num("shininess")));
-    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
-    spheres_.clear();
+    const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));
     for (int i = 0; i < 3; ++i) {
       glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colours[i]);
-      const glm::dvec3 centre((i - 1) * 0.6 * aspect, -0.5, kSphereZ);
-      cglab::draw_sphere(sphere, centre, 0.25);
-      spheres_.push_back(cglab::probe_sphere(centre, 0.25, p));
+      scene_.draw_sphere(sphere, {(i - 1) * 0.6 * scene_.aspect(), -0.5, cglab::kSphereZ}, 0.25);
     }
-    shading_.end();
+    scene_.shading.end();
     if (type == "point" || type == "spot") cglab::draw_light_marker(glm::dvec3(xyz));
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    scene_.end();
   }
 
-  cglab::Metrics metrics(const cglab::Frame& f) override { return cglab::reference_metrics(f, view_, spheres_); }
+  cglab::Metrics metrics(const cglab::Frame& f) override { return scene_.reference_metrics(f); }
 
   void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
 
  private:
-  cglab::Shading shading_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace

@@ -16,8 +16,6 @@
 
 namespace {
 
-constexpr double kSphereZ = -5;
-
 class Materials final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
@@ -36,18 +34,19 @@ class Materials final : public cglab::Demo {
               {{"scene", "color_material"}}},
              {"color_ignored", "the same glColor calls without GL_COLOR_MATERIAL: lighting ignores them",
               {{"scene", "color_material"}, {"color_material", "off"}}}},
-            {ParamSpec::choice("scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
-                               "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
-             ParamSpec::toggle("two_side", true, "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE)"),
-             ParamSpec::number("opening", 65, 10, 170, "bowl: the angle of the cap cut away, degrees"),
-             ParamSpec::number("tilt", 55, -90, 90, "bowl: rotation about x towards the eye, degrees"),
-             ParamSpec::number("emission", 0.5, 0, 1, "emission: GL_EMISSION of the last sphere (the middle gets half)"),
-             ParamSpec::toggle("color_material", true, "color_material: glEnable(GL_COLOR_MATERIAL)"),
-             ParamSpec::choice("color_mode", "ambient_and_diffuse",
-                               {{"ambient_and_diffuse", GL_AMBIENT_AND_DIFFUSE}, {"diffuse", GL_DIFFUSE},
-                                {"ambient", GL_AMBIENT}, {"specular", GL_SPECULAR}, {"emission", GL_EMISSION}},
-                               "glColorMaterial(GL_FRONT, mode)"),
-             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(64)}};
+            cglab::with_lit_scene_params(
+                {ParamSpec::choice("scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
+                                   "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
+                 ParamSpec::toggle("two_side", true, "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE)"),
+                 ParamSpec::number("opening", 65, 10, 170, "bowl: the angle of the cap cut away, degrees"),
+                 ParamSpec::number("tilt", 55, -90, 90, "bowl: rotation about x towards the eye, degrees"),
+                 ParamSpec::number("emission", 0.5, 0, 1, "emission: GL_EMISSION of the last sphere (the middle gets half)"),
+                 ParamSpec::toggle("color_material", true, "color_material: glEnable(GL_COLOR_MATERIAL)"),
+                 ParamSpec::choice("color_mode", "ambient_and_diffuse",
+                                   {{"ambient_and_diffuse", GL_AMBIENT_AND_DIFFUSE}, {"diffuse", GL_DIFFUSE},
+                                    {"ambient", GL_AMBIENT}, {"specular", GL_SPECULAR}, {"emission", GL_EMISSION}},
+                                   "glColorMaterial(GL_FRONT, mode)")},
+                "gouraud", 64)};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
@@ -55,14 +54,7 @@ class Materials final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);
 
     const GLfloat direction[4] = {-0.4f, 0.8f, 1, 0};  // from the upper left front
     glLightfv(GL_LIGHT0, GL_POSITION, direction);
@@ -70,7 +62,6 @@ class Materials final : public cglab::Demo {
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, p.on("two_side") ? GL_TRUE : GL_FALSE);
     glEnable(GL_LIGHTING);
 
-    spheres_.clear();
     const std::string& scene = p.text("scene");
     if (scene == "bowl") {
       draw_bowl(p);
@@ -81,12 +72,11 @@ class Materials final : public cglab::Demo {
     } else {
       draw_color_material(p);
     }
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    scene_.end();
   }
 
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    cglab::Metrics m = scene_.reference_metrics(f);
     GLboolean two_side = GL_FALSE;
     glGetBooleanv(GL_LIGHT_MODEL_TWO_SIDE, &two_side);
     m.emplace_back("two_side", two_side);
@@ -105,16 +95,16 @@ class Materials final : public cglab::Demo {
     glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, inside);  // used only with two-sided lighting
     glMaterialfv(GL_BACK, GL_SPECULAR, dim);
     glMaterialf(GL_BACK, GL_SHININESS, 10);
-    shading_.begin(p);
+    scene_.shading.begin(p);
     glPushMatrix();
-    glTranslated(0, -0.1, kSphereZ);
+    glTranslated(0, -0.1, cglab::kSphereZ);
     glRotated(p.num("tilt"), 1, 0, 0);  // the opening (around +y) turns towards the eye
     glScaled(0.75, 0.75, 0.75);
     glEnable(GL_RESCALE_NORMAL);
-    cglab::draw_mesh(mesh_.sphere(p.integer("slices"), p.num("opening")));
+    cglab::draw_mesh(scene_.meshes.sphere(p.integer("slices"), p.num("opening")));
     glDisable(GL_RESCALE_NORMAL);
     glPopMatrix();
-    shading_.end();
+    scene_.shading.end();
   }
 
   // Three material definitions: what glMaterial's parameters do together.
@@ -125,14 +115,14 @@ class Materials final : public cglab::Demo {
     const Kind kinds[3] = {{{0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},    // matte: hardly any k_s
                            {{0.2f, 0.6f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},      // plastic: white k_s
                            {{0.5f, 0.36f, 0.12f, 1}, {0.95f, 0.75f, 0.35f, 1}, 90}};  // metal: coloured k_s
-    shading_.begin(p);
+    scene_.shading.begin(p);
     for (int i = 0; i < 3; ++i) {
       glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, kinds[i].ambient_and_diffuse);
       glMaterialfv(GL_FRONT, GL_SPECULAR, kinds[i].specular);
       glMaterialf(GL_FRONT, GL_SHININESS, kinds[i].shininess);
       draw_in_row(i, p);
     }
-    shading_.end();
+    scene_.shading.end();
   }
 
   // GL_EMISSION adds a constant colour: no light needed, and no other surface is lit by it.
@@ -140,7 +130,7 @@ class Materials final : public cglab::Demo {
     const GLfloat diffuse[4] = {0.5f, 0.3f, 0.1f, 1}, none[4] = {0, 0, 0, 1};
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT, GL_SPECULAR, none);
-    shading_.begin(p);
+    scene_.shading.begin(p);
     for (int i = 0; i < 3; ++i) {
       const GLfloat e = GLfloat(p.num("emission") * i / 2);
       const GLfloat emission[4] = {e, e * 0.8f, e * 0.2f, 1};
@@ -148,7 +138,7 @@ class Materials final : public cglab::Demo {
       draw_in_row(i, p);
     }
     glMaterialfv(GL_FRONT, GL_EMISSION, none);
-    shading_.end();
+    scene_.shading.end();
   }
 
   // glColor per sphere. With GL_COLOR_MATERIAL it sets the material property glColorMaterial
@@ -163,10 +153,10 @@ class Materials final : public cglab::Demo {
     const GLfloat colours[3][3] = {{0.9f, 0.2f, 0.15f}, {0.2f, 0.8f, 0.25f}, {0.2f, 0.35f, 0.95f}};
     for (int i = 0; i < 3; ++i) {
       glColor3fv(colours[i]);
-      shading_.begin(p);  // the shader reads GL_COLOR_MATERIAL's state as uniforms
+      scene_.shading.begin(p);  // the shader reads GL_COLOR_MATERIAL's state as uniforms
       draw_in_row(i, p);
     }
-    shading_.end();
+    scene_.shading.end();
     glDisable(GL_COLOR_MATERIAL);
     // GL_COLOR_MATERIAL changed the material itself; reset what it may have tracked.
     const GLfloat none[4] = {0, 0, 0, 1};
@@ -174,17 +164,12 @@ class Materials final : public cglab::Demo {
   }
 
   void draw_in_row(int i, const cglab::ParamValues& p) {
-    const double aspect = view_.right;
-    const glm::dvec3 centre((i - 1) * 0.62 * aspect, 0, kSphereZ);
-    const double radius = std::min(0.27 * aspect, 0.5);
-    cglab::draw_sphere(mesh_.sphere(p.integer("slices")), centre, radius);
-    spheres_.push_back(cglab::probe_sphere(centre, radius, p));
+    const double aspect = scene_.aspect();
+    scene_.draw_sphere(scene_.meshes.sphere(p.integer("slices")), {(i - 1) * 0.62 * aspect, 0, cglab::kSphereZ},
+                       std::min(0.27 * aspect, 0.5));
   }
 
-  cglab::Shading shading_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace

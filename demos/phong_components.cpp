@@ -13,8 +13,6 @@
 
 namespace {
 
-constexpr double kSphereZ = -5;  // in front of the eye; glOrtho looks down -z
-
 struct Coefficients {
   glm::vec4 ambient, diffuse, specular, emission;  // k_a, k_d, k_s, emission, RGBA
   float shininess;                                 // S
@@ -44,21 +42,19 @@ class PhongComponents final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    std::vector<ParamSpec> params = {
-        ParamSpec::choice("layout", "components", {{"components", 0}, {"sum", 1}},
-                          "components: ambient, diffuse, specular, emission alone, then summed; sum: one sphere"),
-        ParamSpec::toggle("ambient", true, "sum: include I_a k_a"),
-        ParamSpec::toggle("diffuse", true, "sum: include I_in k_d (l.N)"),
-        ParamSpec::toggle("specular", true, "sum: include I_in k_s (r.a)^S"),
-        ParamSpec::toggle("emission", false, "sum: include the emissive colour"),
-        ParamSpec::number("ambient_light", 0.35, 0, 1, "I_a: glLightModel GL_LIGHT_MODEL_AMBIENT, grey"),
-        ParamSpec::integral("lights", 1, 1, 3, "GL_LIGHT0.. enabled: white-ish, blue from the left, orange from below"),
-        ParamSpec::number("light_x", -0.6, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
-        ParamSpec::number("light_y", 0.7, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
-        ParamSpec::number("shininess", 24, 0, 128, "S: glMaterial GL_SHININESS (GL accepts 0..128)"),
-        cglab::shading_param("gouraud"),
-        cglab::reflection_param("blinn"),
-        cglab::slices_param(48)};
+    std::vector<ParamSpec> params = cglab::with_lit_scene_params(
+        {ParamSpec::choice("layout", "components", {{"components", 0}, {"sum", 1}},
+                           "components: ambient, diffuse, specular, emission alone, then summed; sum: one sphere"),
+         ParamSpec::toggle("ambient", true, "sum: include I_a k_a"),
+         ParamSpec::toggle("diffuse", true, "sum: include I_in k_d (l.N)"),
+         ParamSpec::toggle("specular", true, "sum: include I_in k_s (r.a)^S"),
+         ParamSpec::toggle("emission", false, "sum: include the emissive colour"),
+         ParamSpec::number("ambient_light", 0.35, 0, 1, "I_a: glLightModel GL_LIGHT_MODEL_AMBIENT, grey"),
+         ParamSpec::integral("lights", 1, 1, 3, "GL_LIGHT0.. enabled: white-ish, blue from the left, orange from below"),
+         ParamSpec::number("light_x", -0.6, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
+         ParamSpec::number("light_y", 0.7, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
+         ParamSpec::number("shininess", 24, 0, 128, "S: glMaterial GL_SHININESS (GL accepts 0..128)")},
+        "gouraud", 48);
     for (auto group : {channel_params("light", {1, 1, 1}, 2, "I_in of GL_LIGHT0 (GL_DIFFUSE and GL_SPECULAR)"),
                        channel_params("ka", {0.8, 0.3, 0.2}, 1, "k_a: glMaterial GL_AMBIENT"),
                        channel_params("kd", {0.8, 0.3, 0.2}, 1, "k_d: glMaterial GL_DIFFUSE"),
@@ -86,14 +82,7 @@ class PhongComponents final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();  // lights are placed in eye coordinates
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);  // the modelview at identity: lights are placed in eye coordinates
 
     // I_a: the ambient light of the scene. Each light's own GL_AMBIENT stays black.
     const float ambient_light = float(p.num("ambient_light"));
@@ -124,15 +113,14 @@ class PhongComponents final : public cglab::Demo {
     const Coefficients sum{p.on("ambient") ? all.ambient : none, p.on("diffuse") ? all.diffuse : none,
                            p.on("specular") ? all.specular : none, p.on("emission") ? all.emission : none,
                            all.shininess};
-    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
-    spheres_.clear();
-    shading_.begin(p);
+    const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));
+    scene_.shading.begin(p);
     if (p.text("layout") == "sum") {
       set_material(sum);
-      draw_at(sphere, {0, 0, kSphereZ}, 0.8, p);
+      scene_.draw_sphere(sphere, {0, 0, cglab::kSphereZ}, 0.8);
     } else {
       // Each component alone: the material keeps only that constant, the others are black.
-      const double dx = 2 * aspect / 3;
+      const double aspect = scene_.aspect(), dx = 2 * aspect / 3;
       const Coefficients components[6] = {
           {all.ambient, none, none, none, all.shininess},            // I_a k_a
           {none, all.diffuse, none, none, all.shininess},            // I_in k_d (l.N)
@@ -142,16 +130,16 @@ class PhongComponents final : public cglab::Demo {
           all};                                                      // and the emission
       for (int i = 0; i < 6; ++i) {
         set_material(components[i]);
-        draw_at(sphere, {(i % 3 - 1) * dx, i < 3 ? 0.5 : -0.5, kSphereZ}, std::min(0.3 * aspect, 0.44), p);
+        scene_.draw_sphere(sphere, {(i % 3 - 1) * dx, i < 3 ? 0.5 : -0.5, cglab::kSphereZ},
+                           std::min(0.3 * aspect, 0.44));
       }
     }
-    shading_.end();
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    scene_.shading.end();
+    scene_.end();
   }
 
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    cglab::Metrics m = scene_.reference_metrics(f);
     m.emplace_back("lights", f.params.integer("lights"));
     return m;
   }
@@ -159,15 +147,7 @@ class PhongComponents final : public cglab::Demo {
   void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
 
  private:
-  void draw_at(const cglab::Mesh& sphere, const glm::dvec3& centre, double radius, const cglab::ParamValues& p) {
-    cglab::draw_sphere(sphere, centre, radius);
-    spheres_.push_back(cglab::probe_sphere(centre, radius, p));
-  }
-
-  cglab::Shading shading_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace

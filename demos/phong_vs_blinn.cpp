@@ -13,11 +13,9 @@
 #include "demo.h"
 #include "errors.h"
 #include "lighting_demo.h"
-#include "lighting_gl.h"
+#include "scene.h"
 
 namespace {
-
-constexpr double kSphereZ = -5;
 
 class PhongVsBlinn final : public cglab::Demo {
  public:
@@ -40,12 +38,7 @@ class PhongVsBlinn final : public cglab::Demo {
              cglab::slices_param(64)}};
   }
 
-  cglab::FramebufferNeeds needs(const cglab::ParamValues&) const override {
-    cglab::FramebufferNeeds n;
-    n.depth_bits = 24;
-    n.glsl = true;
-    return n;
-  }
+  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
 
   void validate(const cglab::ParamValues& p) const override {
     if (p.num("shininess") * p.num("blinn_factor") > 128) {
@@ -55,14 +48,7 @@ class PhongVsBlinn final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);
 
     const GLfloat direction[4] = {GLfloat(p.num("light_x")), GLfloat(p.num("light_y")), 1, 0};
     glLightfv(GL_LIGHT0, GL_POSITION, direction);
@@ -83,22 +69,17 @@ class PhongVsBlinn final : public cglab::Demo {
     } else {
       row = {{Term::blinn, higher}};
     }
-    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
-    const double dx = 2 * aspect / 3;
+    const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));
+    const double dx = 2 * scene_.aspect() / 3;
     const double radius = row.size() == 1 ? 0.8 : std::min(0.42 * dx, 0.6);
-    spheres_.clear();
     for (size_t i = 0; i < row.size(); ++i) {
       const auto [term, exponent] = row[i];
       glMaterialf(GL_FRONT, GL_SHININESS, GLfloat(exponent));
-      shader().use(term);
-      const glm::dvec3 centre(row.size() == 1 ? 0 : (double(i) - 1) * dx, 0, kSphereZ);
-      cglab::draw_sphere(sphere, centre, radius);
-      spheres_.push_back(cglab::SphereProbe{centre, radius, cglab::lighting::read_lighting_state()});
-      spheres_.back().state.specular_term = term;
+      scene_.shading.use(term);
+      scene_.draw_sphere(sphere, {row.size() == 1 ? 0 : (double(i) - 1) * dx, 0, cglab::kSphereZ}, radius);
     }
-    glUseProgram(0);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    scene_.shading.end();
+    scene_.end();
   }
 
   // The exponent that matches best for this light (CPU fit), and each Blinn sphere's pixels
@@ -107,13 +88,14 @@ class PhongVsBlinn final : public cglab::Demo {
     const cglab::ParamValues& p = f.params;
     const glm::dvec3 light(p.num("light_x"), p.num("light_y"), 1);
     const cglab::lighting::ExponentFit fit = cglab::lighting::fit_blinn_exponent(p.num("shininess"), light, 200);
-    cglab::Metrics m = cglab::reference_metrics(f, view_, spheres_);
+    cglab::Metrics m = scene_.reference_metrics(f);
     m.emplace_back("best_blinn_factor", fit.blinn_exponent / p.num("shininess"));
     m.emplace_back("best_blinn_max_error_lsb", fit.error.max * 255);
-    if (spheres_.size() == 3) {
-      const cglab::Image frame = cglab::read_color_buffer(f.width, f.height);
-      m.emplace_back("same_exponent_vs_phong_rms_lsb", rms_against_phong(frame, spheres_[1]));
-      m.emplace_back("higher_exponent_vs_phong_rms_lsb", rms_against_phong(frame, spheres_[2]));
+    const std::vector<cglab::SphereProbe>& spheres = scene_.spheres();
+    if (spheres.size() == 3) {
+      const cglab::Image frame = cglab::read_frame(f.width, f.height);
+      m.emplace_back("same_exponent_vs_phong_rms_lsb", rms_against_phong(frame, spheres[1]));
+      m.emplace_back("higher_exponent_vs_phong_rms_lsb", rms_against_phong(frame, spheres[2]));
     }
     return m;
   }
@@ -134,22 +116,14 @@ class PhongVsBlinn final : public cglab::Demo {
   }
 
  private:
-  cglab::PhongShader& shader() {
-    if (!shader_) shader_ = std::make_unique<cglab::PhongShader>();
-    return *shader_;
-  }
-
   // A Blinn sphere's pixels against the reference of the Phong sphere's term and exponent.
   double rms_against_phong(const cglab::Image& frame, cglab::SphereProbe blinn_sphere) const {
     blinn_sphere.state.specular_term = cglab::lighting::SpecularTerm::phong;
-    blinn_sphere.state.front.shininess = spheres_[0].state.front.shininess;
-    return cglab::sphere_reference_error(frame, view_, {blinn_sphere}, 0.9).rms_lsb;
+    blinn_sphere.state.front.shininess = scene_.spheres()[0].state.front.shininess;
+    return cglab::sphere_reference_error(frame, scene_.view(), {blinn_sphere}, 0.9).rms_lsb;
   }
 
-  std::unique_ptr<cglab::PhongShader> shader_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace

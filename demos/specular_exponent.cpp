@@ -10,7 +10,6 @@
 
 namespace {
 
-constexpr double kSphereZ = -5;
 constexpr float kExponents[8] = {1, 2, 4, 8, 16, 32, 64, 128};
 
 class SpecularExponent final : public cglab::Demo {
@@ -27,11 +26,12 @@ class SpecularExponent final : public cglab::Demo {
               {{"shading", "per_pixel"}, {"reflection", "phong"}}},
              {"specular_only", "only I_in k_s (h.N)^S, per pixel: the highlight's size alone",
               {{"shading", "per_pixel"}, {"diffuse", "0"}}}},
-            {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
-             ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
-             ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
-             ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0"),
-             cglab::shading_param("gouraud"), cglab::reflection_param("blinn"), cglab::slices_param(32)}};
+            cglab::with_lit_scene_params(
+                {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
+                 ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
+                 ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
+                 ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0")},
+                "gouraud", 32)};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
@@ -39,14 +39,7 @@ class SpecularExponent final : public cglab::Demo {
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
-    const double aspect = double(f.width) / f.height;
-    view_ = {-aspect, aspect, -1, 1};
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
+    scene_.begin(f);
 
     const GLfloat direction[4] = {GLfloat(p.num("light_x")), GLfloat(p.num("light_y")), 1, 0};
     glLightfv(GL_LIGHT0, GL_POSITION, direction);  // GL_LIGHT0: white diffuse and specular by default
@@ -57,30 +50,23 @@ class SpecularExponent final : public cglab::Demo {
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
 
-    const cglab::Mesh& sphere = mesh_.sphere(p.integer("slices"));
-    const double dx = 2 * aspect / 4, radius = std::min(0.42 * dx, 0.44);
-    spheres_.clear();
-    shading_.begin(p);
+    const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));
+    const double dx = 2 * scene_.aspect() / 4, radius = std::min(0.42 * dx, 0.44);
+    scene_.shading.begin(p);
     for (int i = 0; i < 8; ++i) {
       glMaterialf(GL_FRONT, GL_SHININESS, kExponents[i]);  // S
-      const glm::dvec3 centre((i % 4 - 1.5) * dx, i < 4 ? 0.5 : -0.5, kSphereZ);
-      cglab::draw_sphere(sphere, centre, radius);
-      spheres_.push_back(cglab::probe_sphere(centre, radius, p));
+      scene_.draw_sphere(sphere, {(i % 4 - 1.5) * dx, i < 4 ? 0.5 : -0.5, cglab::kSphereZ}, radius);
     }
-    shading_.end();
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    scene_.shading.end();
+    scene_.end();
   }
 
-  cglab::Metrics metrics(const cglab::Frame& f) override { return cglab::reference_metrics(f, view_, spheres_); }
+  cglab::Metrics metrics(const cglab::Frame& f) override { return scene_.reference_metrics(f); }
 
   void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
 
  private:
-  cglab::Shading shading_;
-  cglab::MeshCache mesh_;
-  cglab::OrthoView view_{-1, 1, -1, 1};
-  std::vector<cglab::SphereProbe> spheres_;
+  cglab::LitScene scene_;
 };
 
 }  // namespace
