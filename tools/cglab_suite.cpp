@@ -95,7 +95,7 @@ void write_html(const std::vector<Entry>& entries, const Paths& paths, const std
     h << "<tr class=" << (e->passed() ? "ok" : "bad") << "><td><b>" << e->demo << "</b><br>" << e->variant << "<br>"
       << e->backend << "<br>" << status_of(*e);
     if (e->check.result) {
-      h << "<br>max " << e->check.result->max_error_lsb << " LSB<br>" << e->check.result->failing_pixels
+      h << "<br>max " << int(e->check.result->max_error_lsb) << " LSB<br>" << e->check.result->failing_pixels
         << " px over " << e->check.result->tolerance.threshold_lsb << " LSB<br>" << e->check.result->differing_pixels
         << " px differ";
     }
@@ -146,7 +146,7 @@ void print_summary(const std::vector<Entry>& entries, const std::vector<std::str
           entries[i].backend == b) {
         const Entry& e = entries[i++];
         cell << status_of(e);
-        if (e.check.result) cell << " max " << e.check.result->max_error_lsb;
+        if (e.check.result) cell << " max " << int(e.check.result->max_error_lsb);
         cell << " " << std::fixed << std::setprecision(1) << e.render_ms << "ms";
       } else {
         cell << "-";
