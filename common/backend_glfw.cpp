@@ -167,6 +167,7 @@ class GlfwBackend final : public WindowBackend {
     imgui_ready_ = true;
     bool panel = frames == 0;  // a counted run is a capture: the frame stays as the golden shows it
     bool paused = false;
+    int swap_interval = -1;  // not set yet
     double clock = glfwGetTime();
     for (int frame = 0; frames == 0 || frame < frames; ++frame) {
       glfwPollEvents();
@@ -180,7 +181,10 @@ class GlfwBackend final : public WindowBackend {
       const double now = glfwGetTime();
       if (frames == 0 && !paused) time += now - clock;
       clock = now;
-      glfwSwapInterval(session.swap_interval());
+      if (session.swap_interval() != swap_interval) {
+        swap_interval = session.swap_interval();
+        glfwSwapInterval(swap_interval);
+      }
       session.draw(time);
       if (closing || frame + 1 == frames) session.capture();
       if (keys_.screenshot) session.screenshot();
