@@ -187,7 +187,13 @@ class GlfwBackend final : public WindowBackend {
       }
       session.draw(time);
       if (closing || frame + 1 == frames) session.capture();
-      if (keys_.screenshot) session.screenshot();
+      if (keys_.screenshot) {
+        try {
+          session.screenshot();
+        } catch (const RuntimeError& e) {  // e.g. a folder without write permission: the demo goes on
+          rejected_ = e.what();
+        }
+      }
       keys_ = Keys{};
       if (closing) break;
       if (panel) {
@@ -197,6 +203,7 @@ class GlfwBackend final : public WindowBackend {
         draw_panel(session, rejected_);
         ImGui::Render();
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+        session.check_gl("after the window's panel");
       }
       if (single_buffered_) {
         glFlush();  // a single-buffered window shows what is drawn as it is drawn

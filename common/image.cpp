@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <sys/stat.h>
 
+#include <climits>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -24,18 +25,24 @@ std::string folder_of(const std::string& path) {
   return path.substr(0, slash);
 }
 
+void record_png_error(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+
+void ignore_png_warning(png_structp, png_const_charp) {}
+
 // libpng reports errors through longjmp; this keeps the setjmp frame free of C++ objects.
 bool encode_png(const Image& image, FILE* file, std::string* error) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, record_png_error, ignore_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
     *error = "out of memory";
     return false;
   }
-  if (setjmp(png_jmpbuf(png))) {
+  if (setjmp(png_jmpbuf(png))) {  // *error holds libpng's message
     png_destroy_write_struct(&png, &info);
-    *error = "libpng failed to encode";
     return false;
   }
   png_init_io(png, file);
@@ -48,13 +55,6 @@ bool encode_png(const Image& image, FILE* file, std::string* error) {
   png_destroy_write_struct(&png, &info);
   return true;
 }
-
-void record_png_error(png_structp png, png_const_charp message) {
-  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
-  png_longjmp(png, 1);
-}
-
-void ignore_png_warning(png_structp, png_const_charp) {}
 
 // Decodes into `image`; on failure returns false with libpng's message in *error.
 bool decode_png(FILE* file, Image* image, std::string* error) {
@@ -104,8 +104,9 @@ Image read_png(const std::string& path) {
 void check_writable(const std::string& path, const std::string& option) {
   struct stat st {};
   if (path.empty()) throw UsageError(option + ": empty path");
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw UsageError(option + " " + path + ": is a folder, not a file");
+  // The file is replaced by a rename, so only a regular file (or a link to one) may stand there.
+  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw UsageError(option + " " + path + ": is not a regular file");
   }
   const std::string folder = folder_of(path);
   if (access(folder.c_str(), W_OK) != 0) {
@@ -115,9 +116,16 @@ void check_writable(const std::string& path, const std::string& option) {
 }
 
 void write_png_atomic(const Image& image, const std::string& path) {
-  const std::string temp = path + ".tmp." + std::to_string(getpid());
+  // A link is followed: the file it names is replaced, with its permissions.
+  char resolved[PATH_MAX];
+  struct stat old {};
+  const bool exists = stat(path.c_str(), &old) == 0;
+  if (exists && !S_ISREG(old.st_mode)) throw RuntimeError("cannot write " + path + ": not a regular file");
+  const std::string target = exists && realpath(path.c_str(), resolved) ? std::string(resolved) : path;
+  const std::string temp = target + ".tmp." + std::to_string(getpid());
   FILE* file = std::fopen(temp.c_str(), "wb");
   if (!file) throw RuntimeError("cannot write " + path + ": " + std::strerror(errno));
+  if (exists) fchmod(fileno(file), old.st_mode & 07777);
   std::string error;
   bool ok = encode_png(image, file, &error);
   if (std::fflush(file) != 0 || std::ferror(file)) {
@@ -128,7 +136,7 @@ void write_png_atomic(const Image& image, const std::string& path) {
     ok = false;
     error = std::strerror(errno);
   }
-  if (ok && std::rename(temp.c_str(), path.c_str()) != 0) {
+  if (ok && std::rename(temp.c_str(), target.c_str()) != 0) {
     ok = false;
     error = std::strerror(errno);
   }

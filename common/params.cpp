@@ -1,5 +1,6 @@
 #include "params.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -22,7 +23,7 @@ std::string format_number(double v, bool integer) {
 
 // Strict number parsing: the whole text must be a finite number.
 bool parse_number(const std::string& text, double* out) {
-  if (text.empty()) return false;
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || !std::isfinite(v)) return false;

@@ -43,7 +43,12 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 ProcessResult run_process(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
   int out_pipe[2], err_pipe[2];
-  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw RuntimeError(std::string("pipe: ") + std::strerror(errno));
+  if (pipe(out_pipe) != 0) throw RuntimeError(std::string("pipe: ") + std::strerror(errno));
+  if (pipe(err_pipe) != 0) {
+    close(out_pipe[0]);
+    close(out_pipe[1]);
+    throw RuntimeError(std::string("pipe: ") + std::strerror(errno));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);

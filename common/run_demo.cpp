@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -69,10 +70,6 @@ std::string choose_backend(const Options& o) {
   return name;
 }
 
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
 
 const CompareApi& compare_api() {
   static const CompareApi* api = [] {
@@ -91,6 +88,7 @@ class Program {
   }
 
   int run() {
+    select_variant(find_variant(options_.variant));  // also checks --variant and --set for the listings
     if (options_.list_variants) {
       for (const auto& v : info_.variants) std::cout << v.name << "\n";
       return 0;
@@ -103,7 +101,6 @@ class Program {
       for (const auto& b : built_backends()) std::cout << b << "\n";
       return 0;
     }
-    select_variant(find_variant(options_.variant));
     backend_ = choose_backend(options_);
     if (!options_.out.empty()) check_writable(options_.out, "--out");
     if (!options_.diff.empty()) check_writable(options_.diff, "--diff");
@@ -146,8 +143,7 @@ class Program {
       frame_ = scene.read();
       metrics_ = scene.metrics();
     } else {
-      run_window(scene, time);
-      if (!frame_) return 0;  // closed before any frame was kept
+      run_window(scene, time);  // keeps the last frame drawn in frame_
       render_ms = window_render_ms_;  // of the last frame drawn
     }
     int status = 0;
@@ -169,7 +165,9 @@ class Program {
 
   CompareResult compare() {
     const CompareApi& api = compare_api();
-    const std::string table = folder_of(folder_of(options_.compare)) + "/tolerances.json";
+    // golden/<demo>/<variant>.png has its table at golden/tolerances.json.
+    const std::string table =
+        (std::filesystem::absolute(options_.compare).parent_path().parent_path() / "tolerances.json").string();
     struct stat st {};
     const Tolerance tolerance = stat(table.c_str(), &st) == 0
                                     ? api.tolerance_for(table, info_.name, info_.variants[variant_].name)
@@ -223,11 +221,15 @@ class Program {
       program_.metrics_ = scene_.metrics();
     }
     void screenshot() override {
-      const std::string path = program_.info_.name + "-" + program_.info_.variants[program_.variant_].name + "-" +
-                               std::to_string(++shots_) + ".png";
+      const std::string stem = program_.info_.name + "-" + program_.info_.variants[program_.variant_].name + "-";
+      std::string path;
+      do {  // the next number not taken, so an earlier run's screenshots stay
+        path = stem + std::to_string(++shots_) + ".png";
+      } while (std::filesystem::exists(path));
       write_png_atomic(scene_.read(), path);
       std::cout << "saved " << path << "\n";
     }
+    void check_gl(const char* where) override { check_gl_errors(where); }
     const std::vector<Variant>& variants() const override { return program_.info_.variants; }
     int variant() const override { return program_.variant_; }
     void select_variant(int index) override {
@@ -378,6 +380,15 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
       throw UsageError(e.what());
     }
     if (o.headless && !o.backend.empty()) throw UsageError("--headless and --backend exclude each other");
+    for (const char* path_option : {"--out", "--compare", "--diff"}) {
+      const CLI::Option* given = app.get_option(path_option);
+      if (given->count() > 0 && given->as<std::string>().empty()) throw UsageError(std::string(path_option) + ": empty path");
+    }
+    if (o.bench && (!o.out.empty() || !o.compare.empty() || o.json)) {
+      throw UsageError("--bench prints CSV; it takes no --out, --compare or --json");
+    }
+    const bool window = !o.headless && (o.backend.empty() || o.backend == "window");
+    if (app.get_option("--frames")->count() > 0 && !window) throw UsageError("--frames is for the window backend");
     if (!o.diff.empty() && o.compare.empty()) throw UsageError("--diff needs --compare");
     if (!std::isfinite(o.time)) throw UsageError("--time must be a finite number");
     parse_size(o);

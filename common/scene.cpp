@@ -39,9 +39,9 @@ Image read_frame(int width, int height) {
 Scene::Scene(std::unique_ptr<Demo> demo, const ParamValues& params, const FramebufferNeeds& needs,
              std::unique_ptr<Backend> backend, int width, int height, double time, const std::string& label)
     : label_(label),
-      demo_(std::move(demo)),
       needs_(needs),
       backend_(std::move(backend)),
+      demo_(std::move(demo)),
       frame_{params, width, height, time, load_gl(*backend_, needs)} {
   demo_->init(frame_);
   check_gl_errors("after init of " + label_);
@@ -61,6 +61,12 @@ void Scene::draw(double time) {
   glClear(mask);
   demo_->draw(frame_);
   check_gl_errors("after a frame of " + label_);
+}
+
+Image Scene::read() const {
+  Image image = read_frame(frame_.width, frame_.height);
+  check_gl_errors("while reading back a frame of " + label_);
+  return image;
 }
 
 Metrics Scene::metrics() {

@@ -26,7 +26,7 @@ class Scene {
         std::unique_ptr<Backend> backend, int width, int height, double time, const std::string& label);
 
   void draw(double time);  // throws RuntimeError on a GL error
-  Image read() const { return read_frame(frame_.width, frame_.height); }
+  Image read() const;  // throws RuntimeError on a GL error
   Metrics metrics();
   Backend& backend() { return *backend_; }
   const FramebufferNeeds& needs() const { return needs_; }
@@ -34,9 +34,9 @@ class Scene {
 
  private:
   std::string label_;  // demo/variant, for error messages
-  std::unique_ptr<Demo> demo_;
   FramebufferNeeds needs_;
-  std::unique_ptr<Backend> backend_;
+  std::unique_ptr<Backend> backend_;  // declared before demo_: the demo frees its GL objects first
+  std::unique_ptr<Demo> demo_;
   Frame frame_;
 };
 

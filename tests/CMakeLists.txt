@@ -19,7 +19,7 @@ target_link_libraries(cli_tests PRIVATE cglab_process cglab_image nlohmann_json:
 target_compile_definitions(cli_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                            CGLAB_DEMO_LIST="${CMAKE_BINARY_DIR}/demos.txt"
                            CGLAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/golden" CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
-gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(cli_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 30)
 
 # Golden images: one process per backend loads OpenImageIO once for all its comparisons.
 add_executable(golden_tests golden_tests.cpp)
@@ -33,16 +33,16 @@ if(CGLAB_HAVE_EGL)
 endif()
 foreach(backend ${headless_backends})
   add_test(NAME golden.${backend} COMMAND golden_tests ${golden_args} --backend ${backend})
-  set_tests_properties(golden.${backend} PROPERTIES LABELS golden)
+  set_tests_properties(golden.${backend} PROPERTIES LABELS golden TIMEOUT 600)
 endforeach()
 add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
          --wrong-renders ${CMAKE_SOURCE_DIR}/tests/wrong_renders.tsv)
-set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden)
+set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
 find_program(XVFB_RUN xvfb-run)
 if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   add_test(NAME window.golden COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
            $<TARGET_FILE:golden_tests> ${golden_args} --backend window)
-  set_tests_properties(window.golden PROPERTIES LABELS window)
+  set_tests_properties(window.golden PROPERTIES LABELS window TIMEOUT 600)
 endif()

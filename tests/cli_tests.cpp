@@ -3,6 +3,7 @@
 // documented format. Every demo gets the generic cases; stencil_mask the parameter cases.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -55,7 +56,9 @@ TEST_P(EveryDemo, UsageErrorsAreOneLineAndExit2) {
       {"--size", "0x0"}, {"--size", "-5x5"}, {"--size", "100000x100000"}, {"--size", "9000x10"}, {"--size", "abc"},
       {"--time", "nan"}, {"--time", "inf"}, {"--time", "-1"}, {"--frames", "-1"}, {"--variant", "no_such_variant"},
       {"--set", "no_such_param=1"}, {"--set", "novalue"}, {"--backend", "vulkan"}, {"--headless", "--backend", "egl"},
-      {"--diff", out}, {"--no-such-flag"}, {"--out", "/no/such/folder/x.png"}, {"--out", scratch}};
+      {"--diff", out}, {"--no-such-flag"}, {"--out", "/no/such/folder/x.png"}, {"--out", scratch},
+      {"--out", "/dev/null"}, {"--out", ""}, {"--compare", ""}, {"--bench", "--json"}, {"--frames", "3"},
+      {"--list-params", "--variant", "no_such_variant"}, {"--list-variants", "--set", "no_such_param=1"}};
   for (auto args : bad) {
     std::string what;
     for (const auto& a : args) what += a + " ";
@@ -130,13 +133,29 @@ TEST(StencilMaskCompare, BadGoldensAreRuntimeErrors) {
   tiny.width = tiny.height = 128;
   tiny.rgb.assign(128 * 128 * 3, 0);
   write_png_atomic(tiny, small);
-  for (const std::string& golden : {scratch + "/missing.png", truncated, corrupt, small}) {
-    const std::string out = scratch + "/bad-golden-out.png";
-    std::remove(out.c_str());
+  for (const std::string& golden : {scratch + "/missing.png", truncated, corrupt, small, scratch}) {
     const ProcessResult r = run_demo("stencil_mask", {"--headless", "--size", "256x256", "--variant",
-                                                      "color_with_stencil", "--compare", golden, "--out", out});
+                                                      "color_with_stencil", "--compare", golden});
     expect_one_line_failure(r, 1, golden);
   }
+}
+
+// --out replaces the file a link points to, keeping its permissions, and leaves the link.
+TEST(StencilMaskOut, FollowsALinkAndKeepsPermissions) {
+  const std::string target = scratch + "/link-target.png", link = scratch + "/link.png";
+  std::remove(target.c_str());
+  std::remove(link.c_str());
+  std::ofstream(target) << "old";
+  ASSERT_EQ(chmod(target.c_str(), 0600), 0);
+  ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
+  const ProcessResult r = run_demo("stencil_mask", {"--headless", "--size", "32x32", "--out", link});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link itself was replaced";
+  ASSERT_EQ(stat(target.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  EXPECT_GT(st.st_size, 8) << "the target was not rewritten";
 }
 
 TEST(StencilMaskCompare, MatchAndMismatch) {

@@ -183,6 +183,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (demos(paths).empty()) throw cglab::RuntimeError("the demo list " + paths.demo_list + " is empty");
     if (!backend.empty()) register_goldens(backend);
     if (!wrong_renders.empty()) {
       register_wrong_renders(wrong_renders);

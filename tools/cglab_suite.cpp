@@ -183,6 +183,13 @@ int golden(const Paths& paths, const std::string& out) {
     }
     if (e.check.passed()) continue;
     const std::string target = golden_path(paths, e.demo, e.variant);
+    // Only a golden that is missing or compared and failed is rewritten; an unreadable golden or
+    // a broken tolerance table is a problem to look at, not a picture to replace.
+    if (!e.check.result && std::filesystem::exists(target)) {
+      std::cerr << e.demo << "/" << e.variant << ": " << e.check.problem << "\n";
+      ++errors;
+      continue;
+    }
     make_folders(std::filesystem::path(target).parent_path().string());
     write_png_atomic(read_png(e.png), target);
     std::cout << (e.check.result ? "rewrote " : "added ") << target

@@ -63,6 +63,9 @@ void make_folders(const std::string& path) {
 
 Render render(const Paths& paths, const RenderJob& job) {
   make_folders(std::filesystem::path(job.out_png).parent_path().string());
+  // What an earlier run left here must not pass for this run's pictures.
+  const std::string stem = job.out_png.substr(0, job.out_png.size() - 4);
+  for (const std::string& stale : {job.out_png, stem + ".golden.png", stem + ".diff.png"}) std::filesystem::remove(stale);
   const std::string size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
   std::vector<std::string> argv = {paths.bin_dir + "/" + job.demo, "--backend", job.backend, "--variant", job.variant,
                                    "--size", size, "--out", job.out_png, "--json"};
