@@ -114,6 +114,7 @@ std::vector<WrongRender> read_wrong_renders(const std::string& file) {
 
 void register_wrong_renders(const std::string& file) {
   const auto cases = read_wrong_renders(file);
+  const std::string backend = golden_backend(paths);  // asked once, not once per case
   int n = 0;
   for (const auto& w : cases) {
     testing::RegisterTest("WrongRender", test_name(w.demo + "__" + w.variant + "__" + std::to_string(++n)).c_str(),
@@ -121,9 +122,10 @@ void register_wrong_renders(const std::string& file) {
       struct T : testing::Test {
         WrongRender w;
         int n;
+        std::string backend;
         void TestBody() override {
           const std::string png = out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(n) + ".png";
-          render(paths, RenderJob{w.demo, w.variant, golden_backend(paths), w.settings, png});
+          render(paths, RenderJob{w.demo, w.variant, backend, w.settings, png});
           const Check c = check(paths, w.demo, w.variant, png);
           ASSERT_TRUE(c.result) << c.problem;
           EXPECT_FALSE(c.result->passed) << w.demo << "/" << w.variant << " with a wrong render (" << w.why
@@ -133,6 +135,7 @@ void register_wrong_renders(const std::string& file) {
       auto* t = new T;
       t->w = w;
       t->n = n;
+      t->backend = backend;
       return t;
     });
   }
