@@ -31,15 +31,15 @@ class Backend {
 class WindowSession {
  public:
   virtual ~WindowSession() = default;
-  virtual void draw(double time) = 0;   // the demo's frame into the back buffer; throws on GL error
-  virtual void capture() = 0;           // keeps the frame just drawn (before the panel covers it)
-  virtual void screenshot() = 0;        // the frame just drawn to a new numbered PNG; throws RuntimeError
+  virtual void draw(double time) = 0;            // the demo's frame into the back buffer; throws on GL error
+  virtual void capture() = 0;                    // keeps the frame just drawn (before the panel covers it)
+  virtual void screenshot() = 0;                 // the frame just drawn to a new numbered PNG; throws RuntimeError
   virtual void check_gl(const char* where) = 0;  // throws RuntimeError naming pending GL errors
   virtual const std::vector<Variant>& variants() const = 0;
   virtual int variant() const = 0;
   virtual void select_variant(int index) = 0;  // throws UsageError (and keeps the old one)
   virtual ParamValues& params() = 0;
-  virtual void params_changed() = 0;    // after the panel edited params(); throws UsageError
+  virtual void params_changed() = 0;  // after the panel edited params(); throws UsageError
   virtual int swap_interval() const = 0;
 };
 

@@ -60,8 +60,8 @@ const EGLApi& egl_api() {
     a.get_current_surface = reinterpret_cast<PFNEGLGETCURRENTSURFACEPROC>(need("eglGetCurrentSurface"));
     a.get_current_display = reinterpret_cast<PFNEGLGETCURRENTDISPLAYPROC>(need("eglGetCurrentDisplay"));
     a.get_error = reinterpret_cast<PFNEGLGETERRORPROC>(need("eglGetError"));
-    a.get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        a.get_proc_address("eglGetPlatformDisplayEXT"));
+    a.get_platform_display =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(a.get_proc_address("eglGetPlatformDisplayEXT"));
     if (!a.get_platform_display) fail("eglGetPlatformDisplayEXT is missing");
     a.display = a.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
@@ -90,7 +90,8 @@ EGLConfig choose_config(const EGLApi& egl, const FramebufferNeeds& needs) {
       return v;
     };
     if (attrib(EGL_RED_SIZE) != 8 || attrib(EGL_GREEN_SIZE) != 8 || attrib(EGL_BLUE_SIZE) != 8 ||
-        attrib(EGL_ALPHA_SIZE) != 8) continue;
+        attrib(EGL_ALPHA_SIZE) != 8)
+      continue;
     if (!(attrib(EGL_SURFACE_TYPE) & EGL_PBUFFER_BIT) || !(attrib(EGL_RENDERABLE_TYPE) & EGL_OPENGL_BIT)) continue;
     const int depth = attrib(EGL_DEPTH_SIZE), stencil = attrib(EGL_STENCIL_SIZE), samples = attrib(EGL_SAMPLES);
     if (depth < needs.depth_bits || stencil < needs.stencil_bits || samples != needs.samples) continue;

@@ -3,11 +3,11 @@
 //   Esc quit · Right / N next variant · Left / P previous variant · H hide the panel
 //   S save a screenshot · Space pause the animation
 #define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <GL/gl.h>
-#include <imgui.h>
+#include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
+#include <imgui.h>
 
 #include <cstdlib>
 #include <string>

@@ -23,7 +23,8 @@ struct OSMesaApi {
 const OSMesaApi& osmesa_api() {
   static const OSMesaApi api = [] {
     void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) throw RuntimeError(std::string("osmesa backend: cannot load libOSMesa.so.8 (install libosmesa6): ") + dlerror());
+    if (!lib)
+      throw RuntimeError(std::string("osmesa backend: cannot load libOSMesa.so.8 (install libosmesa6): ") + dlerror());
     auto need = [lib](const char* name) {
       void* f = dlsym(lib, name);
       if (!f) throw RuntimeError(std::string("osmesa backend: libOSMesa lacks ") + name);
@@ -45,17 +46,19 @@ GLProc osmesa_proc(const char* name) { return reinterpret_cast<GLProc>(osmesa_ap
 class OSMesaBackend final : public Backend {
  public:
   explicit OSMesaBackend(const ContextRequest& request)
-      : api_(osmesa_api()),
-        pixels_(static_cast<size_t>(request.width) * request.height * 4) {
+      : api_(osmesa_api()), pixels_(static_cast<size_t>(request.width) * request.height * 4) {
     if (request.needs.samples > 0) {
       throw RuntimeError("osmesa backend: OSMesa has no multisample framebuffer; use --backend egl");
     }
+    // Name/value pairs, one per line.
+    // clang-format off
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                            OSMESA_DEPTH_BITS, request.needs.depth_bits,
                            OSMESA_STENCIL_BITS, request.needs.stencil_bits,
                            OSMESA_ACCUM_BITS, request.needs.accum_bits,
                            OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                            0};
+    // clang-format on
     context_ = api_.create_context_attribs(attribs, nullptr);
     if (!context_) throw RuntimeError("osmesa backend: OSMesaCreateContextAttribs refused this framebuffer");
     if (!api_.make_current(context_, pixels_.data(), GL_UNSIGNED_BYTE, request.width, request.height)) {

@@ -20,8 +20,8 @@ Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
   // Read as numbers and range-checked before narrowing: a value like 1e20 must not wrap.
   const double threshold = entry.value("threshold_lsb", double(base.threshold_lsb));
   const double failing = entry.value("max_failing_pixels", double(base.max_failing_pixels));
-  if (!(threshold >= 0 && threshold <= 255) || threshold != std::floor(threshold) || !(failing >= 0 && failing <= 1e9) ||
-      failing != std::floor(failing)) {
+  if (!(threshold >= 0 && threshold <= 255) || threshold != std::floor(threshold) ||
+      !(failing >= 0 && failing <= 1e9) || failing != std::floor(failing)) {
     throw RuntimeError("tolerance table: threshold_lsb must be an integer 0..255 and max_failing_pixels 0..1e9");
   }
   t.threshold_lsb = int(threshold);

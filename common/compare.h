@@ -20,8 +20,8 @@ struct CompareResult {
   double max_error_lsb = 0;
   double mean_error_lsb = 0;
   double rms_error_lsb = 0;
-  long failing_pixels = 0;      // pixels over threshold_lsb
-  long differing_pixels = 0;    // pixels with any difference at all
+  long failing_pixels = 0;    // pixels over threshold_lsb
+  long differing_pixels = 0;  // pixels with any difference at all
   Tolerance tolerance;
 };
 

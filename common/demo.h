@@ -78,7 +78,7 @@ int run_demo(int argc, char** argv, const DemoFactory& factory);
 
 }  // namespace cglab
 
-#define CGLAB_DEMO(DemoClass)                                                               \
-  int main(int argc, char** argv) {                                                         \
-    return cglab::run_demo(argc, argv, [] { return std::make_unique<DemoClass>(); });     \
+#define CGLAB_DEMO(DemoClass)                                                         \
+  int main(int argc, char** argv) {                                                   \
+    return cglab::run_demo(argc, argv, [] { return std::make_unique<DemoClass>(); }); \
   }

@@ -5,12 +5,12 @@
 namespace cglab {
 
 struct FramebufferNeeds {
-  int depth_bits = 0;    // 0: no depth buffer
-  int stencil_bits = 0;  // 0: no stencil buffer
-  int accum_bits = 0;    // bits per channel of the accumulation buffer; 0: none
-  int samples = 0;       // multisample count; 0: single-sampled
-  bool glsl = false;     // the scene compiles shaders (needs GL 2.0)
-  bool single_buffered = false;  // window: draw straight into the front buffer
+  int depth_bits = 0;              // 0: no depth buffer
+  int stencil_bits = 0;            // 0: no stencil buffer
+  int accum_bits = 0;              // bits per channel of the accumulation buffer; 0: none
+  int samples = 0;                 // multisample count; 0: single-sampled
+  bool glsl = false;               // the scene compiles shaders (needs GL 2.0)
+  bool single_buffered = false;    // window: draw straight into the front buffer
   bool stereo_if_offered = false;  // window: quad-buffered stereo where the display has it
 
   bool operator==(const FramebufferNeeds& o) const {

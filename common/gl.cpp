@@ -33,8 +33,8 @@ FramebufferGot load_gl(const Backend& backend, const FramebufferNeeds& needs) {
   glGetBooleanv(GL_DOUBLEBUFFER, &flag);
   got.double_buffered = flag == GL_TRUE;
   check_gl_errors("while creating the context");
-  if (got.depth_bits < needs.depth_bits || got.stencil_bits < needs.stencil_bits ||
-      got.accum_bits < needs.accum_bits || got.samples < needs.samples) {
+  if (got.depth_bits < needs.depth_bits || got.stencil_bits < needs.stencil_bits || got.accum_bits < needs.accum_bits ||
+      got.samples < needs.samples) {
     throw RuntimeError("the context lacks a buffer the scene needs (got depth " + std::to_string(got.depth_bits) +
                        ", stencil " + std::to_string(got.stencil_bits) + ", accum " + std::to_string(got.accum_bits) +
                        ", samples " + std::to_string(got.samples) + ")");

@@ -1,11 +1,11 @@
 #include "image.h"
 
 #include <png.h>
-#include <unistd.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
-#include <climits>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -110,8 +110,7 @@ void check_writable(const std::string& path, const std::string& option) {
   }
   const std::string folder = folder_of(path);
   if (access(folder.c_str(), W_OK) != 0) {
-    throw UsageError(option + " " + path + ": folder " + folder + " is not writable (" +
-                     std::strerror(errno) + ")");
+    throw UsageError(option + " " + path + ": folder " + folder + " is not writable (" + std::strerror(errno) + ")");
   }
 }
 

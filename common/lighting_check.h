@@ -25,7 +25,7 @@ struct SphereProbe {
 struct ReferenceError {
   double max_lsb = 0;  // largest channel difference, in 1/255 steps
   double rms_lsb = 0;
-  long pixels = 0;     // pixels compared
+  long pixels = 0;  // pixels compared
 };
 
 // Compares the pixels whose centre lies within `inner_fraction` of a sphere's radius from its

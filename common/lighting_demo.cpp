@@ -147,7 +147,8 @@ void LitScene::draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, do
 
 Metrics LitScene::reference_metrics(const Frame& frame) const {
   const ReferenceError e = sphere_reference_error(read_frame(frame.width, frame.height), view_, spheres_, 0.9);
-  return {{"reference_max_error_lsb", e.max_lsb}, {"reference_rms_error_lsb", e.rms_lsb},
+  return {{"reference_max_error_lsb", e.max_lsb},
+          {"reference_rms_error_lsb", e.rms_lsb},
           {"reference_pixels", double(e.pixels)}};
 }
 

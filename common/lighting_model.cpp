@@ -116,17 +116,14 @@ glm::dvec3 eye_normal(const glm::dmat4& modelview, const glm::dvec3& object_norm
   const glm::dmat3 inverse = glm::inverse(glm::dmat3(modelview));
   glm::dvec3 n = glm::transpose(inverse) * object_normal;
   switch (mode) {
-    case NormalMode::as_given:
-      break;
+    case NormalMode::as_given: break;
     case NormalMode::rescale: {
       // f = 1 / sqrt(m31^2 + m32^2 + m33^2), the third row of M^-1 (glm stores columns).
       const glm::dvec3 third_row(inverse[0][2], inverse[1][2], inverse[2][2]);
       n /= safe_length(third_row);
       break;
     }
-    case NormalMode::normalize:
-      n = safe_normalize(n);
-      break;
+    case NormalMode::normalize: n = safe_normalize(n); break;
   }
   return n;
 }

@@ -46,8 +46,8 @@ struct Light {
   glm::dvec4 specular{0, 0, 0, 1};
   glm::dvec4 position{0, 0, 1, 0};  // eye coordinates; w = 0: the direction towards the light
   glm::dvec3 spot_direction{0, 0, -1};
-  double spot_exponent = 0;   // the lecture's t
-  double spot_cutoff = 180;   // degrees
+  double spot_exponent = 0;  // the lecture's t
+  double spot_cutoff = 180;  // degrees
   double constant_attenuation = 1;
   double linear_attenuation = 0;
   double quadratic_attenuation = 0;
@@ -116,13 +116,13 @@ glm::dvec3 safe_normalize(const glm::dvec3& v);
 // with r_j = 2(l_j.N)N - l_j. As in GL, the highlight needs l.N > 0 ("nur Oberflaechen, die der
 // Lichtquelle zugewandt sind"); otherwise (r.a)^S would light the dark side.
 struct LectureLight {
-  glm::dvec3 intensity;        // I_in per channel
-  glm::dvec3 l;                // unit vector from the point to the light
-  bool attenuated = false;     // divide by c + eps
-  double c = 0;                // distance the lecture attenuates by
-  bool spot = false;           // weight by (l_N . -l)^t
-  glm::dvec3 l_N{0, 0, -1};    // unit spot direction
-  double t = 0;                // spot focus exponent
+  glm::dvec3 intensity;      // I_in per channel
+  glm::dvec3 l;              // unit vector from the point to the light
+  bool attenuated = false;   // divide by c + eps
+  double c = 0;              // distance the lecture attenuates by
+  bool spot = false;         // weight by (l_N . -l)^t
+  glm::dvec3 l_N{0, 0, -1};  // unit spot direction
+  double t = 0;              // spot focus exponent
 };
 struct LectureMaterial {
   glm::dvec3 k_a, k_d, k_s;

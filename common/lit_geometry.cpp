@@ -47,9 +47,8 @@ Mesh sphere_mesh(int slices, int stacks, double open_degrees) {
 
 Mesh square_mesh(int cells) {
   Mesh mesh;
-  for_each_cell_corner(0, cells, 0, cells, [&](int i, int j) {
-    add_vertex(mesh, -1 + 2.0 * i / cells, -1 + 2.0 * j / cells, 0, 0, 0, 1);
-  });
+  for_each_cell_corner(0, cells, 0, cells,
+                       [&](int i, int j) { add_vertex(mesh, -1 + 2.0 * i / cells, -1 + 2.0 * j / cells, 0, 0, 0, 1); });
   return mesh;
 }
 

@@ -56,8 +56,7 @@ ParamSpec ParamSpec::integral(std::string name, int def, int min, int max, std::
   return s;
 }
 
-ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<Choice> choices,
-                            std::string meaning) {
+ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<Choice> choices, std::string meaning) {
   ParamSpec s;
   s.name = std::move(name);
   s.meaning = std::move(meaning);
@@ -86,16 +85,16 @@ std::string ParamSpec::validate(const std::string& text) const {
     throw UsageError("parameter " + name + ": '" + text + "' is not an integer");
   }
   if (v < min || v > max) {
-    throw UsageError("parameter " + name + ": " + text + " is outside [" + format_number(min, integer) +
-                     ", " + format_number(max, integer) + "]");
+    throw UsageError("parameter " + name + ": " + text + " is outside [" + format_number(min, integer) + ", " +
+                     format_number(max, integer) + "]");
   }
   return format_number(v, integer);
 }
 
 std::string ParamSpec::listing() const {
   if (is_choice) return name + "\t" + default_value + "\t" + choice_list(choices) + "\t\t" + meaning;
-  return name + "\t" + default_value + "\t" + format_number(min, integer) + "\t" +
-         format_number(max, integer) + "\t" + meaning;
+  return name + "\t" + default_value + "\t" + format_number(min, integer) + "\t" + format_number(max, integer) + "\t" +
+         meaning;
 }
 
 ParamValues::ParamValues(const std::vector<ParamSpec>& specs) : specs_(&specs) { reset(); }
@@ -114,9 +113,7 @@ const ParamSpec& ParamValues::spec(const std::string& name) const {
   throw UsageError("unknown parameter '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
-void ParamValues::set(const std::string& name, const std::string& text) {
-  values_[name] = spec(name).validate(text);
-}
+void ParamValues::set(const std::string& name, const std::string& text) { values_[name] = spec(name).validate(text); }
 
 std::pair<std::string, std::string> parse_assignment(const std::string& key_equals_value) {
   const auto eq = key_equals_value.find('=');
@@ -147,9 +144,7 @@ int ParamValues::choice_index(const std::string& name) const {
   throw RuntimeError("parameter " + name + " is not a choice");
 }
 
-int ParamValues::choice_value(const std::string& name) const {
-  return spec(name).choices.at(choice_index(name)).value;
-}
+int ParamValues::choice_value(const std::string& name) const { return spec(name).choices.at(choice_index(name)).value; }
 
 bool ParamValues::on(const std::string& name) const { return choice_value(name) != 0; }
 

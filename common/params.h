@@ -18,14 +18,13 @@ struct ParamSpec {
   std::string meaning;
   std::string default_value;
   bool is_choice = false;
-  double min = 0, max = 0;   // numbers only
-  bool integer = false;      // numbers only
+  double min = 0, max = 0;  // numbers only
+  bool integer = false;     // numbers only
   std::vector<Choice> choices;
 
   static ParamSpec number(std::string name, double def, double min, double max, std::string meaning);
   static ParamSpec integral(std::string name, int def, int min, int max, std::string meaning);
-  static ParamSpec choice(std::string name, std::string def, std::vector<Choice> choices,
-                          std::string meaning);
+  static ParamSpec choice(std::string name, std::string def, std::vector<Choice> choices, std::string meaning);
   static ParamSpec toggle(std::string name, bool def, std::string meaning);  // choice off|on
 
   // Parses and checks `text`; throws UsageError naming the parameter and the allowed values.
@@ -56,9 +55,9 @@ class ParamValues {
 
   double num(const std::string& name) const;
   int integer(const std::string& name) const;
-  bool on(const std::string& name) const;               // a toggle
+  bool on(const std::string& name) const;  // a toggle
   const std::string& text(const std::string& name) const;
-  int choice_value(const std::string& name) const;       // the GL enum of a choice
+  int choice_value(const std::string& name) const;  // the GL enum of a choice
   int choice_index(const std::string& name) const;
 
   const std::vector<ParamSpec>& specs() const { return *specs_; }

@@ -1,12 +1,12 @@
 // The one CLI every demo shares (CLI11), and the path of a frame: backend, glad, init, draw,
 // GL error check, read-back, PNG, golden comparison, JSON.
-#include <CLI/CLI.hpp>
 #include <sys/stat.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <filesystem>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -64,12 +64,14 @@ std::string choose_backend(const Options& o) {
   }
   const std::string name = o.backend.empty() ? "window" : o.backend;
   if (std::find(built.begin(), built.end(), name) == built.end()) {
-    throw RuntimeError("backend " + name + " was not built in this copy (built: " +
-                       [&] { std::string s; for (const auto& b : built) s += (s.empty() ? "" : ", ") + b; return s; }() + ")");
+    throw RuntimeError("backend " + name + " was not built in this copy (built: " + [&] {
+      std::string s;
+      for (const auto& b : built) s += (s.empty() ? "" : ", ") + b;
+      return s;
+    }() + ")");
   }
   return name;
 }
-
 
 const CompareApi& compare_api() {
   static const CompareApi* api = [] {
@@ -82,7 +84,10 @@ const CompareApi& compare_api() {
 class Program {
  public:
   Program(const DemoFactory& factory, Options options)
-      : factory_(factory), probe_(factory()), info_(probe_->info()), options_(std::move(options)),
+      : factory_(factory),
+        probe_(factory()),
+        info_(probe_->info()),
+        options_(std::move(options)),
         params_(info_.params) {
     for (const auto& s : options_.sets) overrides_.push_back(parse_assignment(s));
   }
@@ -143,7 +148,7 @@ class Program {
       frame_ = scene.read();
       metrics_ = scene.metrics();
     } else {
-      run_window(scene, time);  // keeps the last frame drawn in frame_
+      run_window(scene, time);        // keeps the last frame drawn in frame_
       render_ms = window_render_ms_;  // of the last frame drawn
     }
     int status = 0;
@@ -155,10 +160,9 @@ class Program {
     }
     if (options_.json) print_json(scene, setup_ms, render_ms, compared);
     if (compared && !compared->passed) {
-      std::cerr << info_.name << ": " << where() << " on " << backend_ << " differs from " << options_.compare
-                << ": " << compared->failing_pixels << " pixels over " << compared->tolerance.threshold_lsb
-                << " LSB (allowed " << compared->tolerance.max_failing_pixels << "), max " << compared->max_error_lsb
-                << " LSB\n";
+      std::cerr << info_.name << ": " << where() << " on " << backend_ << " differs from " << options_.compare << ": "
+                << compared->failing_pixels << " pixels over " << compared->tolerance.threshold_lsb << " LSB (allowed "
+                << compared->tolerance.max_failing_pixels << "), max " << compared->max_error_lsb << " LSB\n";
     }
     return status;
   }
@@ -188,8 +192,10 @@ class Program {
     j["GL_VERSION"] = reinterpret_cast<const char*>(glGetString(GL_VERSION));
     j["size"] = {options_.width, options_.height};
     const FramebufferGot& fb = scene.framebuffer();
-    j["framebuffer"] = {{"depth_bits", fb.depth_bits}, {"stencil_bits", fb.stencil_bits},
-                        {"accum_bits", fb.accum_bits}, {"samples", fb.samples}};
+    j["framebuffer"] = {{"depth_bits", fb.depth_bits},
+                        {"stencil_bits", fb.stencil_bits},
+                        {"accum_bits", fb.accum_bits},
+                        {"samples", fb.samples}};
     j["params"] = params_.all();
     j["setup_ms"] = setup_ms;
     j["render_ms"] = render_ms;
@@ -197,9 +203,12 @@ class Program {
     for (const auto& [name, value] : metrics_) metrics[name] = value;
     j["metrics"] = metrics;
     if (compared) {
-      j["compare"] = {{"golden", options_.compare}, {"passed", compared->passed},
-                      {"max_error_lsb", compared->max_error_lsb}, {"rms_error_lsb", compared->rms_error_lsb},
-                      {"failing_pixels", compared->failing_pixels}, {"differing_pixels", compared->differing_pixels},
+      j["compare"] = {{"golden", options_.compare},
+                      {"passed", compared->passed},
+                      {"max_error_lsb", compared->max_error_lsb},
+                      {"rms_error_lsb", compared->rms_error_lsb},
+                      {"failing_pixels", compared->failing_pixels},
+                      {"differing_pixels", compared->differing_pixels},
                       {"threshold_lsb", compared->tolerance.threshold_lsb},
                       {"max_failing_pixels", compared->tolerance.max_failing_pixels},
                       {"reason", compared->tolerance.reason}};
@@ -307,8 +316,8 @@ class Program {
     void row(const std::string& knob, const std::string& value, const BenchSample& sample,
              const Image& reference) override {
       const ImageError e = image_error(sample.image, reference);
-      std::cout << program_.backend_ << "," << knob << "," << value << "," << sample.ms_per_frame << ","
-                << e.rms_lsb << "," << e.max_lsb << "\n";
+      std::cout << program_.backend_ << "," << knob << "," << value << "," << sample.ms_per_frame << "," << e.rms_lsb
+                << "," << e.max_lsb << "\n";
     }
 
    private:
@@ -359,11 +368,13 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
     app.add_flag("--headless", o.headless, "render off-screen: osmesa, or egl where OSMesa is not built");
     app.add_option("--variant", o.variant, "variant to render (default: the first)");
     app.add_flag("--list-variants", o.list_variants, "print one variant name per line");
-    app.add_flag("--list-params", o.list_params, "print one line per parameter: name, default, min|choices, max, meaning");
+    app.add_flag("--list-params", o.list_params,
+                 "print one line per parameter: name, default, min|choices, max, meaning");
     app.add_flag("--list-backends", o.list_backends, "print the backends this build has");
     app.add_option("--size", o.size, "WxH (default 512x512)");
     app.add_option("--time", o.time, "animation time of the rendered frame in seconds")->check(CLI::NonNegativeNumber);
-    app.add_option("--frames", o.frames, "window: exit after N frames (0 = until closed)")->check(CLI::NonNegativeNumber);
+    app.add_option("--frames", o.frames, "window: exit after N frames (0 = until closed)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--set", o.sets, "KEY=VALUE, repeatable");
     app.add_option("--out", o.out, "write the final frame to FILE.png");
     app.add_option("--compare", o.compare, "compare the frame with GOLDEN.png");
@@ -382,7 +393,8 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
     if (o.headless && !o.backend.empty()) throw UsageError("--headless and --backend exclude each other");
     for (const char* path_option : {"--out", "--compare", "--diff"}) {
       const CLI::Option* given = app.get_option(path_option);
-      if (given->count() > 0 && given->as<std::string>().empty()) throw UsageError(std::string(path_option) + ": empty path");
+      if (given->count() > 0 && given->as<std::string>().empty())
+        throw UsageError(std::string(path_option) + ": empty path");
     }
     if (o.bench && (!o.out.empty() || !o.compare.empty() || o.json)) {
       throw UsageError("--bench prints CSV; it takes no --out, --compare or --json");

@@ -26,7 +26,7 @@ class Scene {
         std::unique_ptr<Backend> backend, int width, int height, double time, const std::string& label);
 
   void draw(double time);  // throws RuntimeError on a GL error
-  Image read() const;  // throws RuntimeError on a GL error
+  Image read() const;      // throws RuntimeError on a GL error
   Metrics metrics();
   Backend& backend() { return *backend_; }
   const FramebufferNeeds& needs() const { return needs_; }

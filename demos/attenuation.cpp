@@ -25,17 +25,29 @@ class Attenuation final : public cglab::Demo {
     return {"attenuation",
             "7.2 Abschwaechung des Lichts durch Abstaende",
             "a point light without attenuation, with the lecture's 1/(c+eps), and with GL's constant/linear/quadratic",
-            {{"none", "no attenuation (GL's default kc = 1): the far spheres are as bright as the near one",
+            {{"none",
+              "no attenuation (GL's default kc = 1): the far spheres are as bright as the near one",
               {{"attenuation", "none"}, {"intensity", "1"}}},
              {"lecture", "the lecture's 1/(c + eps): kc = eps, kl = 1, kq = 0", {}},
-             {"quadratic", "1/(kc + kl d + kq d^2) with kq > 0: a steep falloff",
+             {"quadratic",
+              "1/(kc + kl d + kq d^2) with kq > 0: a steep falloff",
               {{"attenuation", "gl"}, {"kc", "0.2"}, {"kl", "0"}, {"kq", "0.6"}}},
-             {"close_light", "the light 0.15 in front of the wall, per pixel: a bright spot",
-              {{"light_x", "0.1"}, {"light_y", "0.35"}, {"light_z", "-5.85"}, {"epsilon", "0.1"},
-               {"intensity", "1"}, {"shading", "per_pixel"}}},
-             {"close_light_gouraud", "the same per vertex on a wall of 8 x 8 quads: the spot is lost between vertices",
-              {{"light_x", "0.1"}, {"light_y", "0.35"}, {"light_z", "-5.85"}, {"epsilon", "0.1"},
-               {"intensity", "1"}, {"slices", "8"}}}},
+             {"close_light",
+              "the light 0.15 in front of the wall, per pixel: a bright spot",
+              {{"light_x", "0.1"},
+               {"light_y", "0.35"},
+               {"light_z", "-5.85"},
+               {"epsilon", "0.1"},
+               {"intensity", "1"},
+               {"shading", "per_pixel"}}},
+             {"close_light_gouraud",
+              "the same per vertex on a wall of 8 x 8 quads: the spot is lost between vertices",
+              {{"light_x", "0.1"},
+               {"light_y", "0.35"},
+               {"light_z", "-5.85"},
+               {"epsilon", "0.1"},
+               {"intensity", "1"},
+               {"slices", "8"}}}},
             cglab::with_lit_scene_params(
                 {ParamSpec::choice("attenuation", "lecture", {{"none", 0}, {"lecture", 1}, {"gl", 2}},
                                    "none: kc=1 kl=0 kq=0; lecture: 1/(c+eps); gl: 1/(kc + kl d + kq d^2)"),
@@ -103,7 +115,8 @@ class Attenuation final : public cglab::Demo {
     const cglab::lighting::Light& light = spheres.front().state.lights[0];
     for (size_t i = 0; i < spheres.size(); ++i) {
       const double d = glm::length(glm::dvec3(light.position) - spheres[i].centre);
-      m.emplace_back("attenuation_sphere_" + std::to_string(i + 1), 1 / (k.constant + k.linear * d + k.quadratic * d * d));
+      m.emplace_back("attenuation_sphere_" + std::to_string(i + 1),
+                     1 / (k.constant + k.linear * d + k.quadratic * d * d));
     }
     return m;
   }

@@ -33,9 +33,7 @@ Frustum frustum_of(const cglab::ParamValues& p, float aspect) {
 }
 
 // The distance of plane i of `count`, equally spaced between near and far.
-double plane_distance(int i, int count, const Frustum& fr) {
-  return fr.near + (i + 0.5) * (fr.far - fr.near) / count;
-}
+double plane_distance(int i, int count, const Frustum& fr) { return fr.near + (i + 0.5) * (fr.far - fr.near) / count; }
 
 // Plane i fills the i-th of `count` vertical strips of the screen, at its own distance.
 void draw_planes(int count, const Frustum& fr) {
@@ -88,22 +86,29 @@ class DepthBuffer final : public cglab::Demo {
             "6 Depth- bzw. Z-Buffer",
             "the depth buffer read back: raw window depth against linear eye distance under glFrustum",
             {{"planes_color", "8 planes at equally spaced distances between near 1 and far 10", {{"view", "color"}}},
-             {"planes_raw", "their raw depth z_w: 0.40, 0.70, 0.82, 0.89, 0.93, 0.96, 0.98, 0.99, crowding towards white", {}},
+             {"planes_raw",
+              "their raw depth z_w: 0.40, 0.70, 0.82, 0.89, 0.93, 0.96, 0.98, 0.99, crowding towards white",
+              {}},
              {"planes_linear", "their linearised eye distance: eight equal grey steps", {{"view", "linear"}}},
-             {"planes_raw_small_near", "near 0.1: the first plane already has z_w 0.87, the other seven lie above 0.95",
+             {"planes_raw_small_near",
+              "near 0.1: the first plane already has z_w 0.87, the other seven lie above 0.95",
               {{"near", "0.1"}}},
              {"floor_color", "a checkered floor from near 1 to far 10", {{"scene", "floor"}, {"view", "color"}}},
-             {"floor_raw", "its raw depth: z_w rises evenly up the screen (it is affine in 1/z_e, as the screen row is)",
+             {"floor_raw",
+              "its raw depth: z_w rises evenly up the screen (it is affine in 1/z_e, as the screen row is)",
               {{"scene", "floor"}}},
-             {"floor_linear", "its eye distance: slow near the eye, steep towards the horizon",
+             {"floor_linear",
+              "its eye distance: slow near the eye, steep towards the horizon",
               {{"scene", "floor"}, {"view", "linear"}}},
-             {"planes_linear_16bit", "near 0.1, far 1000, 16 depth bits: one step spans up to 130 units far away; "
-                                     "the last plane (937.5, z_w 0.999993) rounds to 1, fails GL_LESS and vanishes",
+             {"planes_linear_16bit",
+              "near 0.1, far 1000, 16 depth bits: one step spans up to 130 units far away; "
+              "the last plane (937.5, z_w 0.999993) rounds to 1, fails GL_LESS and vanishes",
               {{"view", "linear"}, {"near", "0.1"}, {"far", "1000"}, {"depth_bits", "16"}}}},
             {ParamSpec::choice("scene", "planes", {{"planes", 0}, {"floor", 1}},
                                "equally spaced planes facing the eye, or a floor receding to the horizon"),
-             ParamSpec::choice("view", "raw", {{"color", 0}, {"raw", 1}, {"linear", 2}},
-                               "the colour buffer, raw depth z_w as grey, or the eye distance from near (black) to far (white)"),
+             ParamSpec::choice(
+                 "view", "raw", {{"color", 0}, {"raw", 1}, {"linear", 2}},
+                 "the colour buffer, raw depth z_w as grey, or the eye distance from near (black) to far (white)"),
              ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
              ParamSpec::number("far", 10, 0, 100000, "glFrustum far plane distance (> near)"),
              ParamSpec::number("fov_y", 60, 10, 150, "vertical field of view in degrees"),

@@ -151,11 +151,15 @@ class HiddenLine final : public cglab::Demo {
     return {"hidden_line",
             "6.3 Stencil Buffer: Hidden Line",
             "a hidden-line cube: outlines over background-coloured faces, z-fighting and two fixes",
-            {{"naive", "Ohne Korrektur: outlines at the depth of their own faces, z-fighting gaps in the edges",
+            {{"naive",
+              "Ohne Korrektur: outlines at the depth of their own faces, z-fighting gaps in the edges",
               {{"method", "naive"}}},
              {"stencil", "Mit Stencil Buffer: outline into stencil, fill where stencil != 1, outline again", {}},
-             {"polygon_offset", "glPolygonOffset(1, 1) pushes the faces back: the outlines win", {{"method", "polygon_offset"}}},
-             {"difference", "naive against stencil: red edge pixels lost to z-fighting, grey where both agree",
+             {"polygon_offset",
+              "glPolygonOffset(1, 1) pushes the faces back: the outlines win",
+              {{"method", "polygon_offset"}}},
+             {"difference",
+              "naive against stencil: red edge pixels lost to z-fighting, grey where both agree",
               {{"method", "naive"}, {"view", "difference"}}}},
             {ParamSpec::choice("method", "stencil", {{"naive", 0}, {"stencil", 1}, {"polygon_offset", 2}},
                                "how the outlines are kept from fighting with their own faces"),
@@ -187,7 +191,8 @@ class HiddenLine final : public cglab::Demo {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     draw_cube(p, p.text("method"), aspect);
     std::vector<std::uint8_t> picture = read_bottom_up(f.width, f.height);
-    for (size_t i = 0; i < picture.size(); i += 3) std::copy_n(kAgreement[compare_pixel(&picture[i], &stencil[i])], 3, &picture[i]);
+    for (size_t i = 0; i < picture.size(); i += 3)
+      std::copy_n(kAgreement[compare_pixel(&picture[i], &stencil[i])], 3, &picture[i]);
     glWindowPos2i(0, 0);
     glDrawPixels(f.width, f.height, GL_RGB, GL_UNSIGNED_BYTE, picture.data());
   }

@@ -26,16 +26,21 @@ class LightSources final : public cglab::Demo {
             "headlight, point light, directional light and spotlight (exponent t, cutoff) set with glLight",
             {{"headlight", "the light at the eye, local viewer: l = a", {{"type", "headlight"}}},
              {"point", "a point light in front of the scene, upper left", {{"type", "point"}}},
-             {"directional", "w = 0: parallel rays from the upper left front",
+             {"directional",
+              "w = 0: parallel rays from the upper left front",
               {{"type", "directional"}, {"light_z", "1.5"}}},
              {"spot", "a spotlight aimed at the middle sphere, cutoff 15 degrees, t = 2", {}},
-             {"spot_focused", "the same cone with t = 40: the intensity falls off towards the edge",
+             {"spot_focused",
+              "the same cone with t = 40: the intensity falls off towards the edge",
               {{"spot_exponent", "40"}}},
-             {"spot_gouraud", "the spot lit per vertex on 8 x 8 quads: a ragged edge", {{"shading", "gouraud"}, {"slices", "8"}}}},
+             {"spot_gouraud",
+              "the spot lit per vertex on 8 x 8 quads: a ragged edge",
+              {{"shading", "gouraud"}, {"slices", "8"}}}},
             cglab::with_lit_scene_params(
                 {ParamSpec::choice("type", "spot", {{"headlight", 0}, {"point", 1}, {"directional", 2}, {"spot", 3}},
                                    "the kind of light source"),
-                 ParamSpec::number("light_x", -0.6, -3, 3, "point/spot: position (eye coordinates); directional: direction"),
+                 ParamSpec::number("light_x", -0.6, -3, 3,
+                                   "point/spot: position (eye coordinates); directional: direction"),
                  ParamSpec::number("light_y", 0.6, -3, 3, "position or direction, y"),
                  ParamSpec::number("light_z", -3, -5.9, 3, "position or direction, z (the wall is at z = -6)"),
                  ParamSpec::number("spot_x", 0.05, -1, 1, "GL_SPOT_DIRECTION l_N: where on the wall the spot aims, x"),
@@ -66,9 +71,9 @@ class LightSources final : public cglab::Demo {
 
     const std::string& type = p.text("type");
     const glm::vec3 xyz(p.num("light_x"), p.num("light_y"), p.num("light_z"));
-    glm::vec4 position(xyz, 1);                          // point and spot: w = 1
-    if (type == "directional") position = {xyz, 0};     // w = 0: a direction, no position
-    if (type == "headlight") position = {0, 0, 0, 1};    // the eye
+    glm::vec4 position(xyz, 1);                        // point and spot: w = 1
+    if (type == "directional") position = {xyz, 0};    // w = 0: a direction, no position
+    if (type == "headlight") position = {0, 0, 0, 1};  // the eye
     glLightfv(GL_LIGHT0, GL_POSITION, &position[0]);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, type == "headlight" ? GL_TRUE : GL_FALSE);
     if (type == "spot") {

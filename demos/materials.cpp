@@ -24,27 +24,37 @@ class Materials final : public cglab::Demo {
             "7.3 Beleuchtung in OpenGL: glMaterial, GL_LIGHT_MODEL_TWO_SIDE, GL_COLOR_MATERIAL",
             "front and back materials on an open bowl with one- and two-sided lighting; emission; glColorMaterial",
             {{"two_side", "the open bowl, GL_LIGHT_MODEL_TWO_SIDE on: the inside has the back material", {}},
-             {"one_side", "the same with one-sided lighting: the inside uses the front material and wrong normals",
+             {"one_side",
+              "the same with one-sided lighting: the inside uses the front material and wrong normals",
               {{"two_side", "off"}}},
-             {"kinds", "three materials: matte (S = 2), plastic (white k_s, S = 40), metal (coloured k_s, S = 90)",
+             {"kinds",
+              "three materials: matte (S = 2), plastic (white k_s, S = 40), metal (coloured k_s, S = 90)",
               {{"scene", "kinds"}}},
-             {"emission", "GL_EMISSION 0, 0.25, 0.5: self-luminous, independent of the light; it lights nothing else",
+             {"emission",
+              "GL_EMISSION 0, 0.25, 0.5: self-luminous, independent of the light; it lights nothing else",
               {{"scene", "emission"}}},
-             {"color_material", "glColor sets GL_AMBIENT_AND_DIFFUSE through glColorMaterial",
+             {"color_material",
+              "glColor sets GL_AMBIENT_AND_DIFFUSE through glColorMaterial",
               {{"scene", "color_material"}}},
-             {"color_ignored", "the same glColor calls without GL_COLOR_MATERIAL: lighting ignores them",
+             {"color_ignored",
+              "the same glColor calls without GL_COLOR_MATERIAL: lighting ignores them",
               {{"scene", "color_material"}, {"color_material", "off"}}}},
             cglab::with_lit_scene_params(
-                {ParamSpec::choice("scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
-                                   "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
+                {ParamSpec::choice(
+                     "scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
+                     "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
                  ParamSpec::toggle("two_side", true, "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE)"),
                  ParamSpec::number("opening", 65, 10, 170, "bowl: the angle of the cap cut away, degrees"),
                  ParamSpec::number("tilt", 55, -90, 90, "bowl: rotation about x towards the eye, degrees"),
-                 ParamSpec::number("emission", 0.5, 0, 1, "emission: GL_EMISSION of the last sphere (the middle gets half)"),
+                 ParamSpec::number("emission", 0.5, 0, 1,
+                                   "emission: GL_EMISSION of the last sphere (the middle gets half)"),
                  ParamSpec::toggle("color_material", true, "color_material: glEnable(GL_COLOR_MATERIAL)"),
                  ParamSpec::choice("color_mode", "ambient_and_diffuse",
-                                   {{"ambient_and_diffuse", GL_AMBIENT_AND_DIFFUSE}, {"diffuse", GL_DIFFUSE},
-                                    {"ambient", GL_AMBIENT}, {"specular", GL_SPECULAR}, {"emission", GL_EMISSION}},
+                                   {{"ambient_and_diffuse", GL_AMBIENT_AND_DIFFUSE},
+                                    {"diffuse", GL_DIFFUSE},
+                                    {"ambient", GL_AMBIENT},
+                                    {"specular", GL_SPECULAR},
+                                    {"emission", GL_EMISSION}},
                                    "glColorMaterial(GL_FRONT, mode)")},
                 "gouraud", 64)};
   }
@@ -112,8 +122,8 @@ class Materials final : public cglab::Demo {
     struct Kind {
       GLfloat ambient_and_diffuse[4], specular[4], shininess;
     };
-    const Kind kinds[3] = {{{0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},    // matte: hardly any k_s
-                           {{0.2f, 0.6f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},      // plastic: white k_s
+    const Kind kinds[3] = {{{0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},     // matte: hardly any k_s
+                           {{0.2f, 0.6f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},        // plastic: white k_s
                            {{0.5f, 0.36f, 0.12f, 1}, {0.95f, 0.75f, 0.35f, 1}, 90}};  // metal: coloured k_s
     scene_.shading.begin(p);
     for (int i = 0; i < 3; ++i) {

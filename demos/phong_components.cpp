@@ -50,7 +50,8 @@ class PhongComponents final : public cglab::Demo {
          ParamSpec::toggle("specular", true, "sum: include I_in k_s (r.a)^S"),
          ParamSpec::toggle("emission", false, "sum: include the emissive colour"),
          ParamSpec::number("ambient_light", 0.35, 0, 1, "I_a: glLightModel GL_LIGHT_MODEL_AMBIENT, grey"),
-         ParamSpec::integral("lights", 1, 1, 3, "GL_LIGHT0.. enabled: white-ish, blue from the left, orange from below"),
+         ParamSpec::integral("lights", 1, 1, 3,
+                             "GL_LIGHT0.. enabled: white-ish, blue from the left, orange from below"),
          ParamSpec::number("light_x", -0.6, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
          ParamSpec::number("light_y", 0.7, -3, 3, "direction to GL_LIGHT0 (x, y, 1), w = 0"),
          ParamSpec::number("shininess", 24, 0, 128, "S: glMaterial GL_SHININESS (GL accepts 0..128)")},
@@ -67,12 +68,23 @@ class PhongComponents final : public cglab::Demo {
             "ambient, diffuse, specular and emissive components alone and summed, per colour channel",
             {{"components", "top: ambient, diffuse, specular alone; bottom: emission, a+d+s, a+d+s+emission", {}},
              {"sum", "one sphere: I = I_a k_a + I_in (k_d (l.N) + k_s (h.N)^S)", {{"layout", "sum"}}},
-             {"several_lights", "three lights: the diffuse and specular terms are summed over the lights",
+             {"several_lights",
+              "three lights: the diffuse and specular terms are summed over the lights",
               {{"layout", "sum"}, {"lights", "3"}, {"ambient_light", "0.15"}}},
-             {"per_channel", "k_d bluish, k_s white, the light yellow: the highlight has the light's colour",
-              {{"layout", "sum"}, {"kd_r", "0.1"}, {"kd_g", "0.35"}, {"kd_b", "0.9"}, {"ka_r", "0.1"},
-               {"ka_g", "0.35"}, {"ka_b", "0.9"}, {"light_g", "0.9"}, {"light_b", "0.2"}, {"ambient_light", "0.2"}}},
-             {"phong_term", "the components with the lecture's (r.a)^S, per pixel",
+             {"per_channel",
+              "k_d bluish, k_s white, the light yellow: the highlight has the light's colour",
+              {{"layout", "sum"},
+               {"kd_r", "0.1"},
+               {"kd_g", "0.35"},
+               {"kd_b", "0.9"},
+               {"ka_r", "0.1"},
+               {"ka_g", "0.35"},
+               {"ka_b", "0.9"},
+               {"light_g", "0.9"},
+               {"light_b", "0.2"},
+               {"ambient_light", "0.2"}}},
+             {"phong_term",
+              "the components with the lecture's (r.a)^S, per pixel",
               {{"shading", "per_pixel"}, {"reflection", "phong"}}}},
             params};
   }
@@ -122,12 +134,12 @@ class PhongComponents final : public cglab::Demo {
       // Each component alone: the material keeps only that constant, the others are black.
       const double aspect = scene_.aspect(), dx = 2 * aspect / 3;
       const Coefficients components[6] = {
-          {all.ambient, none, none, none, all.shininess},            // I_a k_a
-          {none, all.diffuse, none, none, all.shininess},            // I_in k_d (l.N)
-          {none, none, all.specular, none, all.shininess},           // I_in k_s (h.N)^S
-          {none, none, none, all.emission, all.shininess},           // emission
+          {all.ambient, none, none, none, all.shininess},                 // I_a k_a
+          {none, all.diffuse, none, none, all.shininess},                 // I_in k_d (l.N)
+          {none, none, all.specular, none, all.shininess},                // I_in k_s (h.N)^S
+          {none, none, none, all.emission, all.shininess},                // emission
           {all.ambient, all.diffuse, all.specular, none, all.shininess},  // the three summed
-          all};                                                      // and the emission
+          all};                                                           // and the emission
       for (int i = 0; i < 6; ++i) {
         set_material(components[i]);
         scene_.draw_sphere(sphere, {(i % 3 - 1) * dx, i < 3 ? 0.5 : -0.5, cglab::kSphereZ},

@@ -40,10 +40,14 @@ void draw_disc(float cx, float cy, float r, float z) {
 // The scene the mask is applied to. glOrtho looks down -z, so a larger z is nearer.
 void draw_scene(float aspect) {
   glBegin(GL_QUADS);  // background: a colour ramp, farthest
-  glColor3f(0.10f, 0.20f, 0.60f); glVertex3f(-aspect, -1, -0.9f);
-  glColor3f(0.10f, 0.60f, 0.50f); glVertex3f(aspect, -1, -0.9f);
-  glColor3f(0.90f, 0.80f, 0.30f); glVertex3f(aspect, 1, -0.9f);
-  glColor3f(0.80f, 0.30f, 0.40f); glVertex3f(-aspect, 1, -0.9f);
+  glColor3f(0.10f, 0.20f, 0.60f);
+  glVertex3f(-aspect, -1, -0.9f);
+  glColor3f(0.10f, 0.60f, 0.50f);
+  glVertex3f(aspect, -1, -0.9f);
+  glColor3f(0.90f, 0.80f, 0.30f);
+  glVertex3f(aspect, 1, -0.9f);
+  glColor3f(0.80f, 0.30f, 0.40f);
+  glVertex3f(-aspect, 1, -0.9f);
   glEnd();
   glColor3f(0.95f, 0.35f, 0.10f);  // triangle, nearest, drawn first
   glBegin(GL_TRIANGLES);

@@ -182,10 +182,11 @@ class StencilOps final : public cglab::Demo {
   static std::vector<cglab::Variant> variants() {
     std::vector<cglab::Variant> v;
     v.push_back({"depth_complexity",
-                 "GL_INCR on every fragment counts how many of 4 discs cover a pixel: 0 black .. 4 white", {}});
+                 "GL_INCR on every fragment counts how many of 4 discs cover a pixel: 0 black .. 4 white",
+                 {}});
     // Comparisons: a bar with ref 3 over bands 0..7, drawn (colour view) where the test passes.
     const cglab::Settings bands_bar = {{"view", "color"}, {"start", "bands"}, {"shape", "bars"}, {"shapes", "1"},
-                                {"ref", "3"},      {"dppass", "keep"}, {"levels", "7"}};
+                                       {"ref", "3"},      {"dppass", "keep"}, {"levels", "7"}};
     const struct {
       const char* func;
       const char* meaning;
@@ -204,7 +205,7 @@ class StencilOps final : public cglab::Demo {
     }
     // Actions: two nested bars (the middle one twice) over bands 252..255, 0..3 around the wrap.
     const cglab::Settings wrap_bars = {{"start", "bands"}, {"start_value", "252"}, {"shape", "bars"},
-                                {"shapes", "2"},    {"ref", "5"},           {"levels", "6"}};
+                                       {"shapes", "2"},    {"ref", "5"},           {"levels", "6"}};
     const struct {
       const char* op;
       const char* meaning;
@@ -224,16 +225,35 @@ class StencilOps final : public cglab::Demo {
     v.push_back({"three_cases",
                  "glStencilOp(ZERO, INVERT, REPLACE) with GREATER, ref 4 and the occluder: bands 4..7 fail "
                  "(sfail: 0), below the occluder dpfail inverts (red), above dppass writes 4",
-                 {{"start", "bands"}, {"shape", "bars"}, {"shapes", "1"}, {"func", "greater"}, {"ref", "4"},
-                  {"sfail", "zero"}, {"dpfail", "invert"}, {"dppass", "replace"}, {"occluder", "on"},
+                 {{"start", "bands"},
+                  {"shape", "bars"},
+                  {"shapes", "1"},
+                  {"func", "greater"},
+                  {"ref", "4"},
+                  {"sfail", "zero"},
+                  {"dpfail", "invert"},
+                  {"dppass", "replace"},
+                  {"occluder", "on"},
                   {"levels", "7"}}});
-    v.push_back({"value_mask", "GL_EQUAL, ref 1, mask 1 compares bit 0 only: the bar shows in the odd bands",
-                 {{"view", "color"}, {"start", "bands"}, {"shape", "bars"}, {"shapes", "1"}, {"func", "equal"},
-                  {"ref", "1"}, {"value_mask", "1"}, {"dppass", "keep"}, {"levels", "7"}}});
+    v.push_back({"value_mask",
+                 "GL_EQUAL, ref 1, mask 1 compares bit 0 only: the bar shows in the odd bands",
+                 {{"view", "color"},
+                  {"start", "bands"},
+                  {"shape", "bars"},
+                  {"shapes", "1"},
+                  {"func", "equal"},
+                  {"ref", "1"},
+                  {"value_mask", "1"},
+                  {"dppass", "keep"},
+                  {"levels", "7"}}});
     v.push_back({"write_mask",
                  "GL_REPLACE with ref 0 under glStencilMask(0xFE) clears bits 1..7 only: the bar holds 0,1,0,1,...",
-                 {{"start", "bands"}, {"shape", "bars"}, {"shapes", "1"}, {"dppass", "replace"},
-                  {"write_mask", "254"}, {"levels", "7"}}});
+                 {{"start", "bands"},
+                  {"shape", "bars"},
+                  {"shapes", "1"},
+                  {"dppass", "replace"},
+                  {"write_mask", "254"},
+                  {"levels", "7"}}});
     return v;
   }
 };

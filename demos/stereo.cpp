@@ -27,7 +27,7 @@ constexpr double kNear = 0.5, kFar = 60;
 constexpr double kCardDistance[3] = {3.5, 6, 12};
 constexpr double kCardScreenX[3] = {-0.6, 0, 0.6};  // card centres in normalised device x
 constexpr double kCardScreenY = 0.25;
-constexpr double kCardHalfSize = 0.18;               // in normalised device y
+constexpr double kCardHalfSize = 0.18;  // in normalised device y
 
 double tan_half_fov() { return std::tan(kFovY / 2); }
 
@@ -119,14 +119,17 @@ class Stereo final : public cglab::Demo {
     return {"stereo",
             "6 Buffer-Konzepte: Stereo-Buffer",
             "one picture per eye: quad-buffered stereo where offered, else a red/cyan anaglyph with glColorMask",
-            {{"anaglyph", "red/cyan anaglyph: left eye in red, right eye in green+blue; the middle card on the convergence plane", {}},
+            {{"anaglyph",
+              "red/cyan anaglyph: left eye in red, right eye in green+blue; the middle card on the convergence plane",
+              {}},
              {"left_eye", "the left eye's picture", {{"view", "left_eye"}}},
              {"right_eye", "the right eye's picture", {{"view", "right_eye"}}},
              {"side_by_side", "left eye on the left, right eye on the right", {{"view", "side_by_side"}}}},
             {ParamSpec::number("eye_separation", 0.3, 0, 2, "distance between the eyes (scene units)"),
              ParamSpec::number("convergence", 6, 1, 50, "eye distance of the plane with zero parallax"),
-             ParamSpec::choice("view", "anaglyph", {{"anaglyph", 0}, {"left_eye", 1}, {"right_eye", 2}, {"side_by_side", 3}},
-                               "anaglyph (or quad-buffered stereo where the context has it), one eye, or both side by side")}};
+             ParamSpec::choice(
+                 "view", "anaglyph", {{"anaglyph", 0}, {"left_eye", 1}, {"right_eye", 2}, {"side_by_side", 3}},
+                 "anaglyph (or quad-buffered stereo where the context has it), one eye, or both side by side")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues&) const override {

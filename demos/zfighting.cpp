@@ -29,9 +29,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFovY = 45 * kPi / 180;
-constexpr double kHalfWidth = 0.25;   // plane half-size, in units of the distance
+constexpr double kHalfWidth = 0.25;  // plane half-size, in units of the distance
 constexpr double kHalfHeight = 0.45;
-constexpr double kOverlap = 0.4;      // the planes overlap for u in [-kOverlap, kOverlap]
+constexpr double kOverlap = 0.4;  // the planes overlap for u in [-kOverlap, kOverlap]
 
 // The two planes as the parameters place them. Plane coordinates (u, v) run over [-1, 1]; v > 0 recedes.
 struct PlanePair {
@@ -50,7 +50,9 @@ double depth_resolution(double near, double far, double z, int bits) {
 }
 
 // Where fighting shows first: at the planes' far edge.
-double predicted_separation(const PlanePair& s, int bits) { return depth_resolution(s.near, s.far, s.farthest(), bits); }
+double predicted_separation(const PlanePair& s, int bits) {
+  return depth_resolution(s.near, s.far, s.farthest(), bits);
+}
 
 struct Eye {
   double x, y, z;
@@ -244,7 +246,8 @@ void draw_plot(const PlanePair& scene, int bits, const std::vector<std::pair<dou
   glPointSize(std::max(4.0f, float(height) / 40));
   glColor3f(1, 1, 1);
   glBegin(GL_POINTS);
-  for (const auto& [log_ratio, separation] : measured) glVertex2d(area.x(log_ratio), area.y(separation, scene.distance));
+  for (const auto& [log_ratio, separation] : measured)
+    glVertex2d(area.x(log_ratio), area.y(separation, scene.distance));
   glEnd();
   glPointSize(1);
 }
@@ -264,14 +267,19 @@ class ZFighting final : public cglab::Demo {
             "6 Buffer-Konzepte: Depth Buffer, z-Fighting",
             "two (nearly) coplanar planes of different colour fight where the depth buffer cannot tell them apart",
             {{"coplanar", "separation 0: both planes have the same depth, the red one shows through everywhere", {}},
-             {"near_coplanar", "separation 0.001 (16 bits, near 1): clean in front, stripes behind, where Δz = z²(f-n)/(f·n·2^16) exceeds it",
+             {"near_coplanar",
+              "separation 0.001 (16 bits, near 1): clean in front, stripes behind, where Δz = z²(f-n)/(f·n·2^16) "
+              "exceeds it",
               {{"separation", "0.001"}}},
              {"separated", "separation 0.02: above Δz everywhere, the green plane wins", {{"separation", "0.02"}}},
-             {"small_near", "the same separation with near 0.05: f/n = 2000 makes Δz 20 times larger, it fights again",
+             {"small_near",
+              "the same separation with near 0.05: f/n = 2000 makes Δz 20 times larger, it fights again",
               {{"separation", "0.02"}, {"near", "0.05"}}},
-             {"small_near_24bit", "near 0.05 with a 24-bit depth buffer: 256 times finer steps, clean again",
+             {"small_near_24bit",
+              "near 0.05 with a 24-bit depth buffer: 256 times finer steps, clean again",
               {{"separation", "0.02"}, {"near", "0.05"}, {"depth_bits", "24"}}},
-             {"plot", "16 bits: measured minimal separation (white dots) against the predicted Δz (lines), log-log",
+             {"plot",
+              "16 bits: measured minimal separation (white dots) against the predicted Δz (lines), log-log",
               {{"view", "plot"}}},
              {"plot_24bit", "the plot for a 24-bit depth buffer", {{"view", "plot"}, {"depth_bits", "24"}}}},
             {ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
@@ -294,7 +302,8 @@ class ZFighting final : public cglab::Demo {
   void validate(const cglab::ParamValues& p) const override {
     const PlanePair s = plane_pair(p);
     if (s.near <= 0) throw cglab::UsageError("near must be > 0: the perspective divides by the eye distance");
-    if (s.far <= s.near) throw cglab::UsageError("far (" + number(s.far) + ") must be greater than near (" + number(s.near) + ")");
+    if (s.far <= s.near)
+      throw cglab::UsageError("far (" + number(s.far) + ") must be greater than near (" + number(s.near) + ")");
     if (s.farthest() >= s.far) {
       throw cglab::UsageError("the planes reach to z = " + number(s.farthest()) + ", beyond far = " + number(s.far));
     }
@@ -341,7 +350,8 @@ class ZFighting final : public cglab::Demo {
     const PlanePair s = plane_pair(f.params);
     cglab::Metrics m{{"depth_bits", f.framebuffer.depth_bits},
                      {"predicted_separation_at_far_edge", predicted_separation(s, f.framebuffer.depth_bits)}};
-    if (f.params.text("view") == "scene") m.emplace_back("fighting_fraction", fighting_fraction(read_color(f.width, f.height), s));
+    if (f.params.text("view") == "scene")
+      m.emplace_back("fighting_fraction", fighting_fraction(read_color(f.width, f.height), s));
     return m;
   }
 
@@ -377,9 +387,12 @@ class ZFighting final : public cglab::Demo {
           runner.row(knob, "measured=none predicted=" + number(predicted), at_predicted, at_predicted.image);
           continue;
         }
-        const cglab::BenchSample clean = runner.measure(with_separation(std::min(4 * measured, room_for_separation(scene))));
-        runner.row(knob, "measured=" + number(measured) + " predicted=" + number(predicted) +
-                   " ratio=" + number(measured / predicted), at_predicted, clean.image);
+        const cglab::BenchSample clean =
+            runner.measure(with_separation(std::min(4 * measured, room_for_separation(scene))));
+        runner.row(knob,
+                   "measured=" + number(measured) + " predicted=" + number(predicted) +
+                       " ratio=" + number(measured / predicted),
+                   at_predicted, clean.image);
       }
     }
   }

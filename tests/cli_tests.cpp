@@ -36,7 +36,8 @@ bool exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
-ProcessResult run_demo(const std::string& demo, std::vector<std::string> args, const std::vector<std::string>& env = {}) {
+ProcessResult run_demo(const std::string& demo, std::vector<std::string> args,
+                       const std::vector<std::string>& env = {}) {
   args.insert(args.begin(), bin_dir + "/" + demo);
   return run_process(args, env);
 }
@@ -52,13 +53,31 @@ class EveryDemo : public testing::TestWithParam<std::string> {};
 TEST_P(EveryDemo, UsageErrorsAreOneLineAndExit2) {
   const std::string out = scratch + "/" + GetParam() + "-usage.png";
   std::remove(out.c_str());
-  const std::vector<std::vector<std::string>> bad = {
-      {"--size", "0x0"}, {"--size", "-5x5"}, {"--size", "100000x100000"}, {"--size", "9000x10"}, {"--size", "abc"},
-      {"--time", "nan"}, {"--time", "inf"}, {"--time", "-1"}, {"--frames", "-1"}, {"--variant", "no_such_variant"},
-      {"--set", "no_such_param=1"}, {"--set", "novalue"}, {"--backend", "vulkan"}, {"--headless", "--backend", "egl"},
-      {"--diff", out}, {"--no-such-flag"}, {"--out", "/no/such/folder/x.png"}, {"--out", scratch},
-      {"--out", "/dev/null"}, {"--out", ""}, {"--compare", ""}, {"--bench", "--json"}, {"--frames", "3"},
-      {"--list-params", "--variant", "no_such_variant"}, {"--list-variants", "--set", "no_such_param=1"}};
+  const std::vector<std::vector<std::string>> bad = {{"--size", "0x0"},
+                                                     {"--size", "-5x5"},
+                                                     {"--size", "100000x100000"},
+                                                     {"--size", "9000x10"},
+                                                     {"--size", "abc"},
+                                                     {"--time", "nan"},
+                                                     {"--time", "inf"},
+                                                     {"--time", "-1"},
+                                                     {"--frames", "-1"},
+                                                     {"--variant", "no_such_variant"},
+                                                     {"--set", "no_such_param=1"},
+                                                     {"--set", "novalue"},
+                                                     {"--backend", "vulkan"},
+                                                     {"--headless", "--backend", "egl"},
+                                                     {"--diff", out},
+                                                     {"--no-such-flag"},
+                                                     {"--out", "/no/such/folder/x.png"},
+                                                     {"--out", scratch},
+                                                     {"--out", "/dev/null"},
+                                                     {"--out", ""},
+                                                     {"--compare", ""},
+                                                     {"--bench", "--json"},
+                                                     {"--frames", "3"},
+                                                     {"--list-params", "--variant", "no_such_variant"},
+                                                     {"--list-variants", "--set", "no_such_param=1"}};
   for (auto args : bad) {
     std::string what;
     for (const auto& a : args) what += a + " ";
@@ -101,8 +120,8 @@ TEST_P(EveryDemo, JsonDescribesTheRun) {
 
 TEST_P(EveryDemo, WindowWithoutDisplayIsARuntimeError) {
   const std::string out = scratch + "/" + GetParam() + "-window.png";
-  const ProcessResult r = run_demo(GetParam(), {"--backend", "window", "--frames", "1", "--out", out},
-                                   {"-DISPLAY", "-WAYLAND_DISPLAY"});
+  const ProcessResult r =
+      run_demo(GetParam(), {"--backend", "window", "--frames", "1", "--out", out}, {"-DISPLAY", "-WAYLAND_DISPLAY"});
   expect_one_line_failure(r, 1, "window without a display");
   EXPECT_FALSE(exists(out));
 }
@@ -134,8 +153,8 @@ TEST(StencilMaskCompare, BadGoldensAreRuntimeErrors) {
   tiny.rgb.assign(128 * 128 * 3, 0);
   write_png_atomic(tiny, small);
   for (const std::string& golden : {scratch + "/missing.png", truncated, corrupt, small, scratch}) {
-    const ProcessResult r = run_demo("stencil_mask", {"--headless", "--size", "256x256", "--variant",
-                                                      "color_with_stencil", "--compare", golden});
+    const ProcessResult r = run_demo(
+        "stencil_mask", {"--headless", "--size", "256x256", "--variant", "color_with_stencil", "--compare", golden});
     expect_one_line_failure(r, 1, golden);
   }
 }
@@ -162,12 +181,12 @@ TEST(StencilMaskCompare, MatchAndMismatch) {
   const std::string golden = golden_dir + "/stencil_mask/color_with_stencil.png";
   const std::string diff = scratch + "/mismatch-diff.png";
   std::remove(diff.c_str());
-  const ProcessResult same = run_demo("stencil_mask", {"--headless", "--size", "256x256", "--variant",
-                                                       "color_with_stencil", "--compare", golden});
+  const ProcessResult same = run_demo(
+      "stencil_mask", {"--headless", "--size", "256x256", "--variant", "color_with_stencil", "--compare", golden});
   EXPECT_EQ(same.exit_code, 0) << same.err;
-  const ProcessResult other = run_demo("stencil_mask", {"--headless", "--size", "256x256", "--variant",
-                                                        "color_with_stencil", "--set", "func=notequal", "--compare",
-                                                        golden, "--diff", diff});
+  const ProcessResult other =
+      run_demo("stencil_mask", {"--headless", "--size", "256x256", "--variant", "color_with_stencil", "--set",
+                                "func=notequal", "--compare", golden, "--diff", diff});
   expect_one_line_failure(other, 1, "func=notequal against the equal golden");
   EXPECT_TRUE(exists(diff));
 }

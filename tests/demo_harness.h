@@ -58,7 +58,7 @@ class DemoHarness {
 
  private:
   const Demo* demo_;  // owned by scene_
-  DemoInfo info_;  // params_ points into its parameter specs
+  DemoInfo info_;     // params_ points into its parameter specs
   ParamValues params_;
   std::unique_ptr<Scene> scene_;
 };

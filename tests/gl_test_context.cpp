@@ -3,7 +3,8 @@
 namespace cglab::testing {
 
 GLTestContext::GLTestContext(int width, int height, const FramebufferNeeds& needs)
-    : width_(width), height_(height),
+    : width_(width),
+      height_(height),
       backend_(create_fitting_headless_backend(ContextRequest{width, height, needs, "test"})) {
   glViewport(0, 0, width, height);
 }

@@ -40,22 +40,23 @@ void register_goldens(const std::string& backend) {
     for (const auto& variant : variants(paths, demo)) {
       testing::RegisterTest(("Golden_" + backend).c_str(), test_name(demo + "__" + variant).c_str(), nullptr, nullptr,
                             __FILE__, __LINE__, [=]() -> testing::Test* {
-        struct T : testing::Test {
-          std::string demo, variant, backend;
-          void TestBody() override {
-            const std::string png = out_dir + "/" + backend + "/" + demo + "/" + variant + ".png";
-            render(paths, RenderJob{demo, variant, backend, {}, png});
-            const Check c = check(paths, demo, variant, png);
-            EXPECT_TRUE(c.passed()) << demo << "/" << variant << " on " << backend << ": " << describe(c)
-                                    << " (see " << png << ", .golden.png, .diff.png)";
-          }
-        };
-        auto* t = new T;
-        t->demo = demo;
-        t->variant = variant;
-        t->backend = backend;
-        return t;
-      });
+                              struct T : testing::Test {
+                                std::string demo, variant, backend;
+                                void TestBody() override {
+                                  const std::string png = out_dir + "/" + backend + "/" + demo + "/" + variant + ".png";
+                                  render(paths, RenderJob{demo, variant, backend, {}, png});
+                                  const Check c = check(paths, demo, variant, png);
+                                  EXPECT_TRUE(c.passed())
+                                      << demo << "/" << variant << " on " << backend << ": " << describe(c) << " (see "
+                                      << png << ", .golden.png, .diff.png)";
+                                }
+                              };
+                              auto* t = new T;
+                              t->demo = demo;
+                              t->variant = variant;
+                              t->backend = backend;
+                              return t;
+                            });
     }
   }
 }
@@ -63,27 +64,27 @@ void register_goldens(const std::string& backend) {
 // The default tolerance is as tight as the measurements allow (docs/tolerances.md): a frame off by
 // 1 LSB everywhere passes, a single pixel off by 2 LSB fails.
 void register_tolerance_checks() {
-  testing::RegisterTest("Tolerance", "DefaultAllowsOneLsbAndNoPixelBeyond", nullptr, nullptr, __FILE__, __LINE__,
-                        []() -> testing::Test* {
-    struct T : testing::Test {
-      void TestBody() override {
-        const Tolerance t = tolerance_for(paths.golden_dir + "/tolerances.json", "no_such_demo", "no_such_variant");
-        Image golden;
-        golden.width = golden.height = kGoldenSize;
-        golden.rgb.assign(size_t(kGoldenSize) * kGoldenSize * 3, 128);
-        Image off_by_one = golden;
-        for (auto& c : off_by_one.rgb) c = 129;
-        EXPECT_TRUE(compare_images(off_by_one, golden, t).passed);
-        Image one_pixel_off = golden;
-        one_pixel_off.pixel(17, 200)[1] = 130;
-        const CompareResult r = compare_images(one_pixel_off, golden, t);
-        EXPECT_FALSE(r.passed);
-        EXPECT_EQ(r.failing_pixels, 1);
-        EXPECT_EQ(r.max_error_lsb, 2);
-      }
-    };
-    return new T;
-  });
+  testing::RegisterTest(
+      "Tolerance", "DefaultAllowsOneLsbAndNoPixelBeyond", nullptr, nullptr, __FILE__, __LINE__, []() -> testing::Test* {
+        struct T : testing::Test {
+          void TestBody() override {
+            const Tolerance t = tolerance_for(paths.golden_dir + "/tolerances.json", "no_such_demo", "no_such_variant");
+            Image golden;
+            golden.width = golden.height = kGoldenSize;
+            golden.rgb.assign(size_t(kGoldenSize) * kGoldenSize * 3, 128);
+            Image off_by_one = golden;
+            for (auto& c : off_by_one.rgb) c = 129;
+            EXPECT_TRUE(compare_images(off_by_one, golden, t).passed);
+            Image one_pixel_off = golden;
+            one_pixel_off.pixel(17, 200)[1] = 130;
+            const CompareResult r = compare_images(one_pixel_off, golden, t);
+            EXPECT_FALSE(r.passed);
+            EXPECT_EQ(r.failing_pixels, 1);
+            EXPECT_EQ(r.max_error_lsb, 2);
+          }
+        };
+        return new T;
+      });
 }
 
 struct WrongRender {
@@ -106,7 +107,8 @@ std::vector<WrongRender> read_wrong_renders(const std::string& file) {
     std::getline(fields, w.why);
     std::istringstream each(settings);
     for (std::string s; each >> s;) w.settings.push_back(s);
-    if (w.demo.empty() || w.variant.empty() || w.settings.empty()) throw RuntimeError("malformed line in " + file + ": " + line);
+    if (w.demo.empty() || w.variant.empty() || w.settings.empty())
+      throw RuntimeError("malformed line in " + file + ": " + line);
     cases.push_back(w);
   }
   return cases;
@@ -117,48 +119,49 @@ void register_wrong_renders(const std::string& file) {
   const std::string backend = golden_backend(paths);  // asked once, not once per case
   int n = 0;
   for (const auto& w : cases) {
-    testing::RegisterTest("WrongRender", test_name(w.demo + "__" + w.variant + "__" + std::to_string(++n)).c_str(),
-                          nullptr, nullptr, __FILE__, __LINE__, [=]() -> testing::Test* {
-      struct T : testing::Test {
-        WrongRender w;
-        int n;
-        std::string backend;
-        void TestBody() override {
-          const std::string png = out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(n) + ".png";
-          render(paths, RenderJob{w.demo, w.variant, backend, w.settings, png});
-          const Check c = check(paths, w.demo, w.variant, png);
-          ASSERT_TRUE(c.result) << c.problem;
-          EXPECT_FALSE(c.result->passed) << w.demo << "/" << w.variant << " with a wrong render (" << w.why
-                                         << ") still matches its golden: " << describe(c);
-        }
-      };
-      auto* t = new T;
-      t->w = w;
-      t->n = n;
-      t->backend = backend;
-      return t;
-    });
+    testing::RegisterTest(
+        "WrongRender", test_name(w.demo + "__" + w.variant + "__" + std::to_string(++n)).c_str(), nullptr, nullptr,
+        __FILE__, __LINE__, [=]() -> testing::Test* {
+          struct T : testing::Test {
+            WrongRender w;
+            int n;
+            std::string backend;
+            void TestBody() override {
+              const std::string png = out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(n) + ".png";
+              render(paths, RenderJob{w.demo, w.variant, backend, w.settings, png});
+              const Check c = check(paths, w.demo, w.variant, png);
+              ASSERT_TRUE(c.result) << c.problem;
+              EXPECT_FALSE(c.result->passed) << w.demo << "/" << w.variant << " with a wrong render (" << w.why
+                                             << ") still matches its golden: " << describe(c);
+            }
+          };
+          auto* t = new T;
+          t->w = w;
+          t->n = n;
+          t->backend = backend;
+          return t;
+        });
   }
   // Every variant of every demo has at least one wrong render, and every golden file has a variant.
-  testing::RegisterTest("WrongRender", "EveryVariantIsCovered", nullptr, nullptr, __FILE__, __LINE__,
-                        [=]() -> testing::Test* {
-    struct T : testing::Test {
-      std::vector<WrongRender> cases;
-      void TestBody() override {
-        for (const auto& demo : demos(paths)) {
-          for (const auto& variant : variants(paths, demo)) {
-            const bool covered = std::any_of(cases.begin(), cases.end(), [&](const WrongRender& w) {
-              return w.demo == demo && w.variant == variant;
-            });
-            EXPECT_TRUE(covered) << demo << "/" << variant << " has no line in tests/wrong_renders.tsv";
+  testing::RegisterTest(
+      "WrongRender", "EveryVariantIsCovered", nullptr, nullptr, __FILE__, __LINE__, [=]() -> testing::Test* {
+        struct T : testing::Test {
+          std::vector<WrongRender> cases;
+          void TestBody() override {
+            for (const auto& demo : demos(paths)) {
+              for (const auto& variant : variants(paths, demo)) {
+                const bool covered = std::any_of(cases.begin(), cases.end(), [&](const WrongRender& w) {
+                  return w.demo == demo && w.variant == variant;
+                });
+                EXPECT_TRUE(covered) << demo << "/" << variant << " has no line in tests/wrong_renders.tsv";
+              }
+            }
           }
-        }
-      }
-    };
-    auto* t = new T;
-    t->cases = cases;
-    return t;
-  });
+        };
+        auto* t = new T;
+        t->cases = cases;
+        return t;
+      });
 }
 
 }  // namespace
@@ -170,19 +173,27 @@ int main(int argc, char** argv) {
   std::string backend, wrong_renders;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--bin") paths.bin_dir = value;
-    else if (flag == "--demos") paths.demo_list = value;
-    else if (flag == "--golden") paths.golden_dir = value;
-    else if (flag == "--out") out_dir = value;
-    else if (flag == "--backend") backend = value;
-    else if (flag == "--wrong-renders") wrong_renders = value;
+    if (flag == "--bin")
+      paths.bin_dir = value;
+    else if (flag == "--demos")
+      paths.demo_list = value;
+    else if (flag == "--golden")
+      paths.golden_dir = value;
+    else if (flag == "--out")
+      out_dir = value;
+    else if (flag == "--backend")
+      backend = value;
+    else if (flag == "--wrong-renders")
+      wrong_renders = value;
     else {
       std::cerr << "golden_tests: usage: unknown option " << flag << "\n";
       return 2;
     }
   }
-  if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() || (backend.empty() == wrong_renders.empty())) {
-    std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders FILE)\n";
+  if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
+      (backend.empty() == wrong_renders.empty())) {
+    std::cerr
+        << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders FILE)\n";
     return 2;
   }
   try {

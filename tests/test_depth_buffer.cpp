@@ -23,7 +23,8 @@ constexpr double kTop = 0.5;  // the frustum's half height (and width) at distan
 // A context with `bits` of depth, or nullptr when the backend has no such buffer.
 std::unique_ptr<cglab::testing::GLTestContext> context_with_depth(int bits) {
   try {
-    auto ctx = std::make_unique<cglab::testing::GLTestContext>(kSize, kSize, cglab::FramebufferNeeds{bits, 0, 0, 0, false});
+    auto ctx =
+        std::make_unique<cglab::testing::GLTestContext>(kSize, kSize, cglab::FramebufferNeeds{bits, 0, 0, 0, false});
     GLint got = 0;
     glGetIntegerv(GL_DEPTH_BITS, &got);
     return got == bits ? std::move(ctx) : nullptr;
@@ -61,16 +62,15 @@ TEST_P(DepthBufferBits, PlanesFacingTheEyeStoreTheFormulasWindowDepth) {
   const int bits = GetParam();
   auto ctx = context_with_depth(bits);
   if (!ctx) GTEST_SKIP() << "this backend has no " << bits << "-bit depth buffer";
-  const struct {
-    double n, f;
-  } ranges[] = {{1, 10}, {0.1, 100}, {2, 3}, {0.5, 5000}};
+  const struct { double n, f; } ranges[] = {{1, 10}, {0.1, 100}, {2, 3}, {0.5, 5000}};
   constexpr int kPlanes = 8, kBand = kSize / kPlanes;
   for (const auto& r : ranges) {
     set_frustum(r.n, r.f);
     std::vector<double> distance(kPlanes);
     for (int i = 0; i < kPlanes; ++i) {
       distance[i] = r.n + (i + 0.5) * (r.f - r.n) / kPlanes;
-      const double d = distance[i], x0 = (-1 + 2.0 * i / kPlanes) * kTop * d, x1 = (-1 + 2.0 * (i + 1) / kPlanes) * kTop * d;
+      const double d = distance[i], x0 = (-1 + 2.0 * i / kPlanes) * kTop * d,
+                   x1 = (-1 + 2.0 * (i + 1) / kPlanes) * kTop * d;
       glBegin(GL_QUADS);
       glVertex3d(x0, -kTop * d, -d);
       glVertex3d(x1, -kTop * d, -d);

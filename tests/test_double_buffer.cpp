@@ -29,11 +29,14 @@ double bar_on_row(const cglab::Image& image, int row) {
   return count ? sum / count : -1;
 }
 
-double expected_px(double time, double speed) { return (0.15 + speed * time - std::floor(0.15 + speed * time)) * kSize; }
+double expected_px(double time, double speed) {
+  return (0.15 + speed * time - std::floor(0.15 + speed * time)) * kSize;
+}
 
 TEST(DoubleBuffer, WithoutVsyncTheFrameChangesAtTheTearLine) {
   const double time = 0.1, speed = 2.5, tear = 0.3;
-  DemoHarness h(std::make_unique<DoubleBufferDemo>(), "no_vsync", {{"speed", "2.5"}, {"tear_line", "0.3"}}, kSize, kSize);
+  DemoHarness h(std::make_unique<DoubleBufferDemo>(), "no_vsync", {{"speed", "2.5"}, {"tear_line", "0.3"}}, kSize,
+                kSize);
   const cglab::Image image = h.draw(time);
   const int tear_row = int(std::lround(tear * kSize));
   for (int row = 0; row < kSize * 0.88; ++row) {  // above the ruler

@@ -107,8 +107,8 @@ TEST_F(FragmentOrder, DepthFailingFragmentsReachTheStencilButAreNotBlended) {
   glColor4f(1.0f, 1.0f, 0.0f, 0.5f);  // the probe, farther, over both halves
   quad(0, kWidth, 0.0f);
 
-  EXPECT_EQ(stencil_at(kHalf / 2), 7);           // depth failed after the stencil test passed
-  EXPECT_EQ(stencil_at(kHalf + kHalf / 2), 1);   // both passed
+  EXPECT_EQ(stencil_at(kHalf / 2), 7);          // depth failed after the stencil test passed
+  EXPECT_EQ(stencil_at(kHalf + kHalf / 2), 1);  // both passed
   expect_near(colour_at(kHalf / 2), bytes(0.9f, 0.1f, 0.1f), "behind the occluder: no blending");
   expect_near(colour_at(kHalf + kHalf / 2), bytes(0.5f * 1.0f + 0.5f * 0.2f, 0.5f * 1.0f + 0.5f * 0.4f, 0.5f * 0.6f),
               "in front of the background: src * 0.5 + dst * 0.5");

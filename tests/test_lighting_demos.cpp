@@ -76,9 +76,9 @@ TEST(LightingDemos, ValuesGLWouldRejectAreUsageErrors) {
 }
 
 TEST(LightingDemos, EdgeValuesGLAcceptsRender) {
-  for (const char* sets : {"--set spot_cutoff=0", "--set spot_cutoff=90", "--set spot_cutoff=180",
-                           "--set spot_exponent=0", "--set spot_exponent=128 --set shininess=0",
-                           "--set shininess=128 --set shading=gouraud"}) {
+  for (const char* sets :
+       {"--set spot_cutoff=0", "--set spot_cutoff=90", "--set spot_cutoff=180", "--set spot_exponent=0",
+        "--set spot_exponent=128 --set shininess=0", "--set shininess=128 --set shading=gouraud"}) {
     EXPECT_EQ(run("light_sources", std::string("--headless --size 32x32 ") + sets, false).exit_code, 0) << sets;
   }
   EXPECT_EQ(run("attenuation", "--headless --size 32x32 --set light_z=-5.99 --set epsilon=0.01", false).exit_code, 0);
@@ -149,7 +149,8 @@ TEST(LightingDemos, PerPixelSpheresMatchTheReferenceWithin2LSB) {
 TEST(LightingDemos, GouraudErrorShrinksWithTessellation) {
   double previous = 1e9;
   for (const char* slices : {"8", "32", "128"}) {
-    const DemoRun r = run("specular_exponent", std::string("--headless --size 256x256 --json --set slices=") + slices, false);
+    const DemoRun r =
+        run("specular_exponent", std::string("--headless --size 256x256 --json --set slices=") + slices, false);
     ASSERT_EQ(r.exit_code, 0);
     const double rms = nlohmann::json::parse(r.out)["metrics"]["reference_rms_error_lsb"].get<double>();
     EXPECT_LT(rms, previous) << slices;

@@ -228,8 +228,7 @@ TEST(LightingGL, NonUnitNormalsAsGivenNormalizedAndRescaled) {
   expect_matches(grid.render_scaled(s, domed_normal, 2, GL_NONE), s, transformed(lighting::NormalMode::as_given));
   expect_matches(grid.render_scaled(s, domed_normal, 2, GL_RESCALE_NORMAL), s,
                  transformed(lighting::NormalMode::rescale));
-  expect_matches(grid.render_scaled(s, domed_normal, 2, GL_NORMALIZE), s,
-                 transformed(lighting::NormalMode::normalize));
+  expect_matches(grid.render_scaled(s, domed_normal, 2, GL_NORMALIZE), s, transformed(lighting::NormalMode::normalize));
 }
 
 TEST(LightingGL, ZeroNormalWithoutNormalizeGivesAmbientAndEmissionOnly) {

@@ -200,12 +200,12 @@ TEST(LightingModel, DegenerateInputNeverGivesNaN) {
     }
   }
   const std::vector<SurfacePoint> points = {
-      {{0, 0, 0}, {0, 0, 1}},                  // at the eye and on the light
-      {{0, 0, -1}, {0, 0, 0}},                 // zero normal
-      {{0, 0, -1}, {0, 0, 1e-30}},             // tiny normal
-      {{0, 0, -1}, {1e30, 0, 1e30}},           // huge normal
-      {{1e30, -1e30, -1e30}, {0, 0, 1}},       // huge coordinates (|p|^2 overflows float and double)
-      {{1e-30, 1e-30, -1e-30}, {0, 0, 1}},     // tiny coordinates
+      {{0, 0, 0}, {0, 0, 1}},               // at the eye and on the light
+      {{0, 0, -1}, {0, 0, 0}},              // zero normal
+      {{0, 0, -1}, {0, 0, 1e-30}},          // tiny normal
+      {{0, 0, -1}, {1e30, 0, 1e30}},        // huge normal
+      {{1e30, -1e30, -1e30}, {0, 0, 1}},    // huge coordinates (|p|^2 overflows float and double)
+      {{1e-30, 1e-30, -1e-30}, {0, 0, 1}},  // tiny coordinates
       {{1e200, 0, -1e200}, {0, 1, 0}},
   };
   for (const LightingState& v : states) {

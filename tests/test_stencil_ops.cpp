@@ -22,9 +22,9 @@ namespace {
 
 namespace st = cglab::stencil;
 
-constexpr int kWidth = 256;           // one column per start value
-constexpr int kBands = 48;            // stencil states per frame
-constexpr int kHeight = 2 * kBands;   // per band: a depth-passing and a depth-failing row
+constexpr int kWidth = 256;          // one column per start value
+constexpr int kBands = 48;           // stencil states per frame
+constexpr int kHeight = 2 * kBands;  // per band: a depth-passing and a depth-failing row
 
 const GLenum kFuncs[] = {GL_NEVER, GL_LESS, GL_LEQUAL, GL_GREATER, GL_GEQUAL, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS};
 const GLenum kOps[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_INCR_WRAP, GL_DECR, GL_DECR_WRAP, GL_INVERT};
@@ -136,9 +136,8 @@ class StencilOps : public ::testing::Test {
             const std::uint8_t expected = st::after_fragment(s, start[i], row == 0);
             if (got[i] != expected) {
               std::ostringstream out;
-              out << describe(s) << " on stored " << int(start[i])
-                  << (row == 0 ? ", depth passing" : ", depth failing") << ": GL " << int(got[i]) << ", model "
-                  << int(expected);
+              out << describe(s) << " on stored " << int(start[i]) << (row == 0 ? ", depth passing" : ", depth failing")
+                  << ": GL " << int(got[i]) << ", model " << int(expected);
               return out.str();
             }
           }
@@ -183,8 +182,8 @@ TEST_F(StencilOps, EveryFuncWithEveryOpInEachCase) {
 }
 
 TEST_F(StencilOps, ValueMaskSelectsTheComparedBitsAndWriteMaskTheWrittenOnes) {
-  const std::uint8_t masks[][2] = {{0x0F, 0xFF}, {0xF0, 0xFF}, {0x00, 0xFF}, {0xFF, 0x0F}, {0xFF, 0x00},
-                                   {0x55, 0xAA}, {0x81, 0x7E}, {0x01, 0xFE}};
+  const std::uint8_t masks[][2] = {{0x0F, 0xFF}, {0xF0, 0xFF}, {0x00, 0xFF}, {0xFF, 0x0F},
+                                   {0xFF, 0x00}, {0x55, 0xAA}, {0x81, 0x7E}, {0x01, 0xFE}};
   std::vector<st::State> states;
   for (GLenum func : kFuncs) {
     for (int i = 0; i < 8; ++i) {

@@ -35,8 +35,8 @@ TEST(ZFighting, MinimalSeparationMatchesDepthResolution) {
     ASSERT_EQ(h.framebuffer().depth_bits, c.bits);
     const PlanePair scene = plane_pair(h.params());
     const double predicted = predicted_separation(scene, c.bits);
-    const double measured = minimal_separation(predicted, room_for_separation(scene),
-                                               [&](double sep) { return fighting_at(h, sep) > 0; });
+    const double measured =
+        minimal_separation(predicted, room_for_separation(scene), [&](double sep) { return fighting_at(h, sep) > 0; });
     const std::string where = std::string("near ") + c.near + " far " + c.far + " bits " + std::to_string(c.bits);
     ASSERT_FALSE(std::isnan(measured)) << where;
     EXPECT_GT(measured / predicted, 0.25) << where << ": measured " << measured << ", predicted " << predicted;
@@ -69,10 +69,10 @@ TEST(ZFighting, DepthResolutionFormula) {
 }
 
 TEST(ZFighting, BadValuesAreUsageErrors) {
-  for (const cglab::Settings& bad : {cglab::Settings{{"near", "0"}}, cglab::Settings{{"near", "-1"}},
-                                     cglab::Settings{{"near", "5"}, {"far", "5"}}, cglab::Settings{{"far", "2"}},
-                                     cglab::Settings{{"depth_bits", "20"}}, cglab::Settings{{"separation", "-0.1"}},
-                                     cglab::Settings{{"separation", "6"}}, cglab::Settings{{"distance", "200"}}}) {
+  for (const cglab::Settings& bad :
+       {cglab::Settings{{"near", "0"}}, cglab::Settings{{"near", "-1"}}, cglab::Settings{{"near", "5"}, {"far", "5"}},
+        cglab::Settings{{"far", "2"}}, cglab::Settings{{"depth_bits", "20"}}, cglab::Settings{{"separation", "-0.1"}},
+        cglab::Settings{{"separation", "6"}}, cglab::Settings{{"distance", "200"}}}) {
     EXPECT_THROW(harness(bad), cglab::UsageError) << bad.front().first << "=" << bad.front().second;
   }
 }

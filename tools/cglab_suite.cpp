@@ -116,9 +116,9 @@ void write_html(const std::vector<Entry>& entries, const Paths& paths, const std
 void write_report(const std::vector<Entry>& entries, const std::string& out) {
   nlohmann::json report = nlohmann::json::array();
   for (const auto& e : entries) {
-    nlohmann::json j = {{"demo", e.demo}, {"variant", e.variant}, {"backend", e.backend}, {"status", status_of(e)},
-                        {"passed", e.passed()}, {"render_ms", e.render_ms}, {"process_ms", e.process_ms},
-                        {"image", e.png}};
+    nlohmann::json j = {
+        {"demo", e.demo},       {"variant", e.variant},     {"backend", e.backend},       {"status", status_of(e)},
+        {"passed", e.passed()}, {"render_ms", e.render_ms}, {"process_ms", e.process_ms}, {"image", e.png}};
     if (e.check.result) {
       j["max_error_lsb"] = e.check.result->max_error_lsb;
       j["failing_pixels"] = e.check.result->failing_pixels;
@@ -236,8 +236,8 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
   if (std::filesystem::exists(bare_osmesa)) commands.push_back({"bare_osmesa", {bare_osmesa, png + ".raw"}});
   for (const auto& backend : backends(paths, demo)) {
     if (backend == "window") continue;
-    commands.push_back({demo + " " + backend, {paths.bin_dir + "/" + demo, "--backend", backend, "--size", size,
-                                               "--out", png}});
+    commands.push_back(
+        {demo + " " + backend, {paths.bin_dir + "/" + demo, "--backend", backend, "--size", size, "--out", png}});
   }
   std::vector<std::vector<double>> ms(commands.size());
   for (int i = 0; i < runs; ++i) {
@@ -252,8 +252,8 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
   const double bare = commands.front().first == "bare_osmesa" ? median(ms.front()) : 0;
   for (size_t c = 0; c < commands.size(); ++c) {
     const double m = median(ms[c]);
-    csv << commands[c].first << "," << runs << "," << m << "," << *std::min_element(ms[c].begin(), ms[c].end())
-        << "," << (bare > 0 ? std::to_string(m / bare) : std::string()) << "\n";
+    csv << commands[c].first << "," << runs << "," << m << "," << *std::min_element(ms[c].begin(), ms[c].end()) << ","
+        << (bare > 0 ? std::to_string(m / bare) : std::string()) << "\n";
   }
   std::filesystem::remove(png);
   std::filesystem::remove(png + ".raw");

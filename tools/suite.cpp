@@ -65,10 +65,19 @@ Render render(const Paths& paths, const RenderJob& job) {
   make_folders(std::filesystem::path(job.out_png).parent_path().string());
   // What an earlier run left here must not pass for this run's pictures.
   const std::string stem = job.out_png.substr(0, job.out_png.size() - 4);
-  for (const std::string& stale : {job.out_png, stem + ".golden.png", stem + ".diff.png"}) std::filesystem::remove(stale);
+  for (const std::string& stale : {job.out_png, stem + ".golden.png", stem + ".diff.png"})
+    std::filesystem::remove(stale);
   const std::string size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
-  std::vector<std::string> argv = {paths.bin_dir + "/" + job.demo, "--backend", job.backend, "--variant", job.variant,
-                                   "--size", size, "--out", job.out_png, "--json"};
+  std::vector<std::string> argv = {paths.bin_dir + "/" + job.demo,
+                                   "--backend",
+                                   job.backend,
+                                   "--variant",
+                                   job.variant,
+                                   "--size",
+                                   size,
+                                   "--out",
+                                   job.out_png,
+                                   "--json"};
   if (job.backend == "window") {
     argv.push_back("--frames");
     argv.push_back(std::to_string(kWindowFrames));

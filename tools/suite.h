@@ -24,8 +24,8 @@ struct RenderJob {
 
 struct Render {
   ProcessResult process;
-  double render_ms = 0;   // from the demo's --json
-  std::string renderer;   // GL_RENDERER
+  double render_ms = 0;  // from the demo's --json
+  std::string renderer;  // GL_RENDERER
 };
 
 struct Check {
