@@ -12,9 +12,9 @@
 // distances. The metrics give each sphere's attenuation factor at its centre. close_light puts
 // the light just in front of the wall: a bright spot whose size the per-vertex lighting of a
 // coarse wall (shading=gouraud, few slices) misses.
-#include "demo.h"
-#include "errors.h"
-#include "lighting_demo.h"
+#include "app/demo.h"
+#include "core/errors.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

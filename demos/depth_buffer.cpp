@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "demo.h"
-#include "depth_projection.h"
-#include "errors.h"
+#include "app/demo.h"
+#include "core/errors.h"
+#include "reference/depth_projection.h"
 
 namespace {
 

@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "demo.h"
+#include "app/demo.h"
 
 namespace {
 

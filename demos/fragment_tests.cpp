@@ -15,9 +15,9 @@
 //   occluder stays pure blue, while without the depth test the probe blends over it.
 // Dithering (on by default in GL) comes last; Mesa's 8-bit-per-channel buffers do not dither, so
 // here it changes no pixel.
-#include "demo.h"
-#include "stencil_view.h"
-#include "view.h"
+#include "app/demo.h"
+#include "toolkit/stencil_view.h"
+#include "toolkit/view.h"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "demo.h"
+#include "app/demo.h"
 
 namespace {
 

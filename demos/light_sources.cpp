@@ -11,9 +11,9 @@
 //        I = I_a k_a + I_in (l_N . -l)^t (k_d (l.N) + k_s (r.a)^S)
 // spot_gouraud shows the lecture's "Probleme bei Spotlights: Ausfransen der Raender": lit per
 // vertex on a coarse wall, the cone's edge follows the mesh.
-#include "demo.h"
-#include "errors.h"
-#include "lighting_demo.h"
+#include "app/demo.h"
+#include "core/errors.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 // from the light: the inside stays dark where it should be lit.
 #include <cmath>
 
-#include "demo.h"
-#include "lighting_demo.h"
+#include "app/demo.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 // the light's I_in (glLight GL_DIFFUSE and GL_SPECULAR), the material constants k_a, k_d, k_s and
 // the emission, per colour channel (glMaterial GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION),
 // the exponent S (GL_SHININESS), the light's direction l, and with several lights the sum over them.
-#include "demo.h"
-#include "lighting_demo.h"
+#include "app/demo.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

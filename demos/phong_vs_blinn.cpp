@@ -10,10 +10,10 @@
 // lighting_model.h), and the frame's Blinn spheres are compared, pixel by pixel, with the Phong
 // reference of the first sphere. --bench sweeps blinn_factor against a Phong render. Both terms need the per-pixel
 // shader: fixed-function GL computes only Blinn's, so this demo always draws per pixel.
-#include "demo.h"
-#include "errors.h"
-#include "lighting_demo.h"
-#include "scene.h"
+#include "app/demo.h"
+#include "app/frame_runner.h"
+#include "core/errors.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

@@ -5,8 +5,8 @@
 //
 // With shading=gouraud GL evaluates the highlight at the vertices only: a sharp highlight
 // (large S) falls between vertices and comes out faceted or too dim; shading=per_pixel does not.
-#include "demo.h"
-#include "lighting_demo.h"
+#include "app/demo.h"
+#include "lighting/lit_scene.h"
 
 namespace {
 

@@ -8,9 +8,9 @@
 // With depth_test=on the triangle hides part of the disc, so dpfail has fragments to act on.
 #include <cmath>
 
-#include "demo.h"
-#include "gl_choices.h"
-#include "view.h"
+#include "app/demo.h"
+#include "toolkit/gl_enums.h"
+#include "toolkit/view.h"
 
 namespace {
 

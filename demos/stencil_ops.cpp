@@ -14,10 +14,10 @@
 #include <cmath>
 #include <string>
 
-#include "demo.h"
-#include "gl_choices.h"
-#include "stencil_view.h"
-#include "view.h"
+#include "app/demo.h"
+#include "toolkit/gl_enums.h"
+#include "toolkit/stencil_view.h"
+#include "toolkit/view.h"
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "demo.h"
+#include "app/demo.h"
 
 namespace {
 

@@ -21,9 +21,9 @@
 #include <sstream>
 #include <vector>
 
-#include "demo.h"
-#include "errors.h"
-#include "view.h"
+#include "app/demo.h"
+#include "core/errors.h"
+#include "toolkit/view.h"
 
 namespace {
 

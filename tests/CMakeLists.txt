@@ -1,28 +1,46 @@
+# Tests mirror the code: one folder per layer they check, one executable per folder.
+#   core/ reference/   the CPU side alone                      (label unit)
+#   gl/                GL behaviour against the CPU models      (label gl)
+#   demos/             one file per demo, driving its own code  (label demos)
+#   cli/               the demos run as a user runs them        (label cli)
+#   golden/            every variant against its golden image   (labels golden, window)
+# support/ holds what they share: a GL test context, the demo harness, the lighting test scene.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests: one file per piece of common/ and per demo with a CPU model (tests/test_<name>.cpp).
-file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(unit_tests ${unit_sources} gl_test_context.cpp)
-target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/common ${CMAKE_SOURCE_DIR}/demos)
-target_link_libraries(unit_tests PRIVATE cglab_core GTest::gtest_main)
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+add_library(cglab_test_support STATIC support/gl_test_context.cpp)
+target_include_directories(cglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/demos)
+# The source tree, for tests that read shaders/ and golden/ themselves.
+target_compile_definitions(cglab_test_support PUBLIC CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_lighting GTest::gtest_main)
+
+# cglab_test_folder(FOLDER LABEL [TIMEOUT]): tests/FOLDER/test_*.cpp as one executable.
+function(cglab_test_folder folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  add_executable(${folder}_tests ${sources})
+  target_link_libraries(${folder}_tests PRIVATE cglab_test_support)
+  gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+endfunction()
+
+cglab_test_folder(core unit)
+cglab_test_folder(reference unit)
+cglab_test_folder(gl gl)
+cglab_test_folder(demos demos)
 
 set(CGLAB_TEST_OUT ${CMAKE_BINARY_DIR}/test-out)
 file(MAKE_DIRECTORY ${CGLAB_TEST_OUT})
-set(golden_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.txt
-    --golden ${CMAKE_SOURCE_DIR}/golden --out ${CGLAB_TEST_OUT})
 
-# The CLI of every demo: bad inputs, listings, JSON (label cli).
-add_executable(cli_tests cli_tests.cpp)
-target_link_libraries(cli_tests PRIVATE cglab_process cglab_image nlohmann_json::nlohmann_json GTest::gtest_main)
+# The CLI of every demo: bad inputs, listings, JSON, and the lighting demos' metrics.
+cglab_test_folder(cli cli)
+target_link_libraries(cli_tests PRIVATE cglab_process nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                            CGLAB_DEMO_LIST="${CMAKE_BINARY_DIR}/demos.txt"
-                           CGLAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/golden" CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
-gtest_discover_tests(cli_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+                           CGLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden" CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
 
 # Golden images: one process per backend loads OpenImageIO once for all its comparisons.
-add_executable(golden_tests golden_tests.cpp)
+set(golden_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.txt
+    --golden ${PROJECT_SOURCE_DIR}/golden --out ${CGLAB_TEST_OUT})
+add_executable(golden_tests golden/golden_tests.cpp)
 target_link_libraries(golden_tests PRIVATE cglab_suite_lib GTest::gtest)
 set(headless_backends)
 if(CGLAB_HAVE_OSMESA)
@@ -36,7 +54,7 @@ foreach(backend ${headless_backends})
   set_tests_properties(golden.${backend} PROPERTIES LABELS golden TIMEOUT 600)
 endforeach()
 add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
-         --wrong-renders ${CMAKE_SOURCE_DIR}/tests/wrong_renders.tsv)
+         --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
 set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
@@ -45,4 +63,12 @@ if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   add_test(NAME window.golden COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
            $<TARGET_FILE:golden_tests> ${golden_args} --backend window)
   set_tests_properties(window.golden PROPERTIES LABELS window TIMEOUT 600)
+endif()
+
+# The code style of .clang-format, on every tracked C/C++ file.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format COMMAND sh -c "git ls-files -z '*.cpp' '*.h' '*.c' | xargs -0 ${CLANG_FORMAT} --dry-run -Werror"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(format PROPERTIES LABELS format TIMEOUT 120)
 endif()

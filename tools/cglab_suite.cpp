@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "errors.h"
+#include "core/errors.h"
 #include "suite.h"
 
 namespace cglab::suite {

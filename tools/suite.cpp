@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "errors.h"
+#include "core/errors.h"
 
 namespace cglab::suite {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "compare.h"
+#include "compare/compare.h"
 #include "process.h"
 
 namespace cglab::suite {

@@ -1,0 +1,78 @@
+#include "app/frame_runner.h"
+
+#include <algorithm>
+
+#include "core/errors.h"
+
+namespace cglab {
+
+void configure(ParamValues& params, const Demo& demo, const Variant& variant, const Settings& overrides) {
+  ParamValues next = params;
+  next.reset();
+  for (const auto& [name, value] : variant.preset) next.set(name, value);
+  apply(next, demo, overrides);
+  params = next;
+}
+
+void apply(ParamValues& params, const Demo& demo, const Settings& settings) {
+  ParamValues next = params;
+  for (const auto& [name, value] : settings) next.set(name, value);
+  demo.validate(next);
+  params = next;
+}
+
+Image read_frame(int width, int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(static_cast<size_t>(width) * height * 3);
+  std::vector<std::uint8_t> bottom_up(image.rgb.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  const size_t row = static_cast<size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
+  }
+  return image;
+}
+
+FrameRunner::FrameRunner(std::unique_ptr<Demo> demo, const ParamValues& params, const FramebufferNeeds& needs,
+                         std::unique_ptr<Backend> backend, int width, int height, double time, const std::string& label)
+    : label_(label),
+      needs_(needs),
+      backend_(std::move(backend)),
+      demo_(std::move(demo)),
+      frame_{params, width, height, time, load_gl(*backend_, needs)} {
+  demo_->init(frame_);
+  check_gl_errors("after init of " + label_);
+}
+
+void FrameRunner::draw(double time) {
+  frame_.time = time;
+  glViewport(0, 0, frame_.width, frame_.height);
+  // Exactly the buffers the scene asked for, to black, depth 1 and stencil 0.
+  glClearColor(0, 0, 0, 1);
+  glClearDepth(1);
+  glClearStencil(0);
+  GLbitfield mask = GL_COLOR_BUFFER_BIT;
+  if (needs_.depth_bits) mask |= GL_DEPTH_BUFFER_BIT;
+  if (needs_.stencil_bits) mask |= GL_STENCIL_BUFFER_BIT;
+  if (needs_.accum_bits) mask |= GL_ACCUM_BUFFER_BIT;
+  glClear(mask);
+  demo_->draw(frame_);
+  check_gl_errors("after a frame of " + label_);
+}
+
+Image FrameRunner::read() const {
+  Image image = read_frame(frame_.width, frame_.height);
+  check_gl_errors("while reading back a frame of " + label_);
+  return image;
+}
+
+Metrics FrameRunner::metrics() {
+  Metrics m = demo_->metrics(frame_);
+  check_gl_errors("while reading the metrics of " + label_);
+  return m;
+}
+
+}  // namespace cglab

@@ -1,0 +1,105 @@
+#include "compare/compare.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+
+namespace cglab {
+
+namespace {
+
+Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
+  Tolerance t = base;
+  // Read as numbers and range-checked before narrowing: a value like 1e20 must not wrap.
+  const double threshold = entry.value("threshold_lsb", double(base.threshold_lsb));
+  const double failing = entry.value("max_failing_pixels", double(base.max_failing_pixels));
+  if (!(threshold >= 0 && threshold <= 255) || threshold != std::floor(threshold) ||
+      !(failing >= 0 && failing <= 1e9) || failing != std::floor(failing)) {
+    throw RuntimeError("tolerance table: threshold_lsb must be an integer 0..255 and max_failing_pixels 0..1e9");
+  }
+  t.threshold_lsb = int(threshold);
+  t.max_failing_pixels = long(failing);
+  t.reason = entry.value("reason", base.reason);
+  return t;
+}
+
+OIIO::ImageBuf wrap(const Image& image) {
+  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  return OIIO::ImageBuf(spec, const_cast<std::uint8_t*>(image.rgb.data()));
+}
+
+}  // namespace
+
+Tolerance tolerance_for(const std::string& table_path, const std::string& demo, const std::string& variant) {
+  std::ifstream in(table_path);
+  if (!in) throw RuntimeError("tolerance table " + table_path + ": cannot open");
+  nlohmann::json table;
+  try {
+    table = nlohmann::json::parse(in);
+    Tolerance t = parse_tolerance(table.at("default"), Tolerance{});
+    const auto& overrides = table.value("overrides", nlohmann::json::object());
+    if (overrides.contains(demo)) t = parse_tolerance(overrides.at(demo), t);
+    if (overrides.contains(demo + "/" + variant)) t = parse_tolerance(overrides.at(demo + "/" + variant), t);
+    return t;
+  } catch (const nlohmann::json::exception& e) {
+    throw RuntimeError("tolerance table " + table_path + ": " + e.what());
+  }
+}
+
+CompareResult compare_images(const Image& frame, const Image& golden, const Tolerance& tolerance) {
+  if (frame.width != golden.width || frame.height != golden.height) {
+    throw RuntimeError("golden is " + std::to_string(golden.width) + "x" + std::to_string(golden.height) +
+                       ", frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
+  }
+  const OIIO::ImageBuf a = wrap(frame), b = wrap(golden);
+  // Half an LSB above the threshold so that a difference of exactly threshold_lsb passes.
+  const float fail = (tolerance.threshold_lsb + 0.5f) / 255.0f;
+  const float warn = 0.5f / 255.0f;  // any difference at all
+  // OIIO sets r.error whenever a pixel fails; nwarn counts every pixel over `warn`, fails included.
+  const auto r = OIIO::ImageBufAlgo::compare(a, b, fail, warn, OIIO::ROI::All(), 1);
+  CompareResult result;
+  result.tolerance = tolerance;
+  result.max_error_lsb = std::round(r.maxerror * 255.0);
+  result.mean_error_lsb = r.meanerror * 255.0;
+  result.rms_error_lsb = r.rms_error * 255.0;
+  result.failing_pixels = static_cast<long>(r.nfail);
+  result.differing_pixels = static_cast<long>(r.nwarn);
+  result.passed = result.failing_pixels <= tolerance.max_failing_pixels;
+  return result;
+}
+
+Image amplified_difference(const Image& frame, const Image& golden, const Tolerance& tolerance) {
+  Image diff = frame;
+  for (int y = 0; y < frame.height; ++y) {
+    for (int x = 0; x < frame.width; ++x) {
+      const std::uint8_t* a = frame.pixel(x, y);
+      const std::uint8_t* b = golden.pixel(x, y);
+      std::uint8_t* d = diff.pixel(x, y);
+      int worst = 0;
+      for (int c = 0; c < 3; ++c) {
+        const int e = std::abs(int(a[c]) - int(b[c]));
+        worst = std::max(worst, e);
+        d[c] = static_cast<std::uint8_t>(std::min(255, e * 32));
+      }
+      if (worst > tolerance.threshold_lsb) {
+        d[0] = 255;
+        d[1] = d[2] = 0;
+      }
+    }
+  }
+  return diff;
+}
+
+}  // namespace cglab
+
+extern "C" const cglab::CompareApi* cglab_compare_api() {
+  static const cglab::CompareApi api{cglab::tolerance_for, cglab::compare_images, cglab::amplified_difference};
+  return &api;
+}

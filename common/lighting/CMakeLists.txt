@@ -1,0 +1,5 @@
+# The chapter 7 lighting kit: the lit scene and its parameters, GL's lighting state read back,
+# probes of the drawn spheres against the CPU reference, the per-pixel Phong shader.
+add_library(cglab_lighting STATIC lit_scene.cpp gl_state.cpp probe.cpp phong_shader.cpp)
+cglab_layer(cglab_lighting)
+target_link_libraries(cglab_lighting PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_reference)

@@ -1,0 +1,170 @@
+#include "lighting/lit_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/frame_runner.h"
+#include "core/errors.h"
+#include "lighting/gl_state.h"
+
+namespace cglab {
+
+namespace {
+
+ParamSpec shading_param(const std::string& default_value) {
+  return ParamSpec::choice("shading", default_value, {{"gouraud", 0}, {"per_pixel", 1}},
+                           "gouraud: fixed-function glLight per vertex; per_pixel: the GLSL Phong shader");
+}
+
+ParamSpec reflection_param(const std::string& default_value) {
+  return ParamSpec::choice("reflection", default_value, {{"blinn", 0}, {"phong", 1}},
+                           "specular term: blinn (h.N)^S as GL computes it, phong (r.a)^S (needs per_pixel)");
+}
+
+}  // namespace
+
+ParamSpec slices_param(int default_value) {
+  return ParamSpec::integral("slices", default_value, 4, 256,
+                             "tessellation: sphere slices around (stacks = slices/2), wall quads per side");
+}
+
+std::vector<ParamSpec> with_lit_scene_params(std::vector<ParamSpec> own, const std::string& default_shading,
+                                             int default_slices) {
+  own.insert(own.end(), {shading_param(default_shading), reflection_param("blinn"), slices_param(default_slices)});
+  return own;
+}
+
+lighting::SpecularTerm specular_term(const ParamValues& params) {
+  return params.text("reflection") == "phong" ? lighting::SpecularTerm::phong : lighting::SpecularTerm::blinn;
+}
+
+void validate_shading(const ParamValues& params) {
+  if (params.text("reflection") == "phong" && params.text("shading") != "per_pixel") {
+    throw UsageError("reflection=phong needs shading=per_pixel: fixed-function GL computes only Blinn's (h.N)^S");
+  }
+}
+
+FramebufferNeeds lit_scene_needs(const ParamValues&) {
+  FramebufferNeeds needs;
+  needs.depth_bits = 24;
+  // Whatever the shading: a window keeps its context, and switching to per_pixel there (or to a
+  // variant that uses it) must not need another one.
+  needs.glsl = true;
+  return needs;
+}
+
+void Shading::begin(const ParamValues& params) {
+  if (params.text("shading") != "per_pixel") {
+    glUseProgram(0);
+    term_ = lighting::SpecularTerm::blinn;
+    return;
+  }
+  use(specular_term(params));
+}
+
+void Shading::use(lighting::SpecularTerm term) {
+  if (!shader_) shader_ = std::make_unique<PhongShader>();
+  shader_->use(term);
+  term_ = term;
+}
+
+void Shading::end() { glUseProgram(0); }
+
+const Mesh& MeshCache::sphere(int slices, double open_degrees) {
+  if (slices != sphere_slices_ || open_degrees != open_degrees_) {
+    sphere_ = sphere_mesh(slices, std::max(2, slices / 2), open_degrees);
+    sphere_slices_ = slices;
+    open_degrees_ = open_degrees;
+  }
+  return sphere_;
+}
+
+const Mesh& MeshCache::square(int cells) {
+  if (cells != square_cells_) {
+    square_ = square_mesh(cells);
+    square_cells_ = cells;
+  }
+  return square_;
+}
+
+void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
+  glPushMatrix();
+  glTranslated(centre.x, centre.y, centre.z);
+  glScaled(radius, radius, radius);
+  glEnable(GL_RESCALE_NORMAL);
+  draw_mesh(unit_sphere);
+  glDisable(GL_RESCALE_NORMAL);
+  glPopMatrix();
+}
+
+void draw_wall(const Mesh& square, const OrthoView& view, const GLfloat (&colour)[4]) {
+  const GLfloat black[4] = {0, 0, 0, 1};
+  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colour);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+  glPushMatrix();
+  glTranslated((view.left + view.right) / 2, (view.bottom + view.top) / 2, kWallZ);
+  glScaled((view.right - view.left) / 2, (view.top - view.bottom) / 2, 1);  // keeps the normal (0,0,1)
+  draw_mesh(square);
+  glPopMatrix();
+}
+
+void draw_light_marker(const glm::dvec3& position) {
+  constexpr double kPi = 3.14159265358979323846;
+  glDisable(GL_LIGHTING);
+  glColor3f(1, 1, 0.7f);
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex3d(position.x, position.y, position.z);
+  for (int i = 0; i <= 16; ++i) {
+    glVertex3d(position.x + 0.04 * std::cos(i * kPi / 8), position.y + 0.04 * std::sin(i * kPi / 8), position.z);
+  }
+  glEnd();
+}
+
+void LitScene::begin(const Frame& frame) {
+  const double aspect = double(frame.width) / frame.height;
+  view_ = {-aspect, aspect, -1, 1};
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  spheres_.clear();
+}
+
+void LitScene::end() {
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
+}
+
+void LitScene::draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
+  cglab::draw_sphere(unit_sphere, centre, radius);
+  SphereProbe probe{centre, radius, lighting::read_lighting_state()};
+  probe.state.specular_term = shading.term();
+  spheres_.push_back(probe);
+}
+
+Metrics LitScene::reference_metrics(const Frame& frame) const {
+  const ReferenceError e = sphere_reference_error(read_frame(frame.width, frame.height), view_, spheres_, 0.9);
+  return {{"reference_max_error_lsb", e.max_lsb},
+          {"reference_rms_error_lsb", e.rms_lsb},
+          {"reference_pixels", double(e.pixels)}};
+}
+
+void bench_tessellation(BenchRunner& runner) {
+  const auto render = [&](const char* shading, const char* reflection, const char* slices) {
+    return runner.measure({{"shading", shading}, {"reflection", reflection}, {"slices", slices}});
+  };
+  const BenchSample finest_blinn = render("per_pixel", "blinn", "256");
+  const BenchSample finest_phong = render("per_pixel", "phong", "256");
+  for (const char* slices : {"8", "16", "32", "64", "128"}) {
+    const BenchSample per_pixel = render("per_pixel", "blinn", slices);
+    // Against per-pixel lighting of the same mesh: the same silhouette, only Gouraud's error.
+    runner.row("gouraud_vs_per_pixel_same_slices", slices, render("gouraud", "blinn", slices), per_pixel.image);
+    runner.row("per_pixel_blinn_slices", slices, per_pixel, finest_blinn.image);
+    runner.row("per_pixel_phong_slices", slices, render("per_pixel", "phong", slices), finest_phong.image);
+  }
+}
+
+}  // namespace cglab

@@ -1,0 +1,17 @@
+#include "toolkit/gl_enums.h"
+
+#include "backends/gl.h"
+
+namespace cglab {
+
+std::vector<Choice> stencil_funcs() {
+  return {{"never", GL_NEVER},   {"less", GL_LESS},   {"lequal", GL_LEQUAL},     {"greater", GL_GREATER},
+          {"gequal", GL_GEQUAL}, {"equal", GL_EQUAL}, {"notequal", GL_NOTEQUAL}, {"always", GL_ALWAYS}};
+}
+
+std::vector<Choice> stencil_ops() {
+  return {{"keep", GL_KEEP},           {"zero", GL_ZERO}, {"replace", GL_REPLACE},     {"incr", GL_INCR},
+          {"incr_wrap", GL_INCR_WRAP}, {"decr", GL_DECR}, {"decr_wrap", GL_DECR_WRAP}, {"invert", GL_INVERT}};
+}
+
+}  // namespace cglab

@@ -1,0 +1,62 @@
+// Parameters: strict parsing, ranges, choices and the --list-params format.
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/params.h"
+
+namespace cglab {
+namespace {
+
+std::vector<ParamSpec> specs() {
+  return {ParamSpec::number("radius", 0.5, 0.1, 1.0, "size"), ParamSpec::integral("ref", 1, 0, 255, "reference"),
+          ParamSpec::choice("func", "less", {{"less", 513}, {"equal", 514}}, "comparison"),
+          ParamSpec::toggle("test", true, "enable")};
+}
+
+TEST(Params, DefaultsAndTypedAccess) {
+  const auto s = specs();
+  ParamValues p(s);
+  EXPECT_DOUBLE_EQ(p.num("radius"), 0.5);
+  EXPECT_EQ(p.integer("ref"), 1);
+  EXPECT_EQ(p.choice_value("func"), 513);
+  EXPECT_TRUE(p.on("test"));
+}
+
+TEST(Params, RejectsBadValues) {
+  const auto s = specs();
+  ParamValues p(s);
+  for (const char* bad : {"nan", "inf", "-inf", "", "0.5x", "1e999", "2", "0.05"}) {
+    EXPECT_THROW(p.set("radius", bad), UsageError) << bad;
+  }
+  EXPECT_THROW(p.set("ref", "1.5"), UsageError);
+  EXPECT_THROW(p.set("ref", "256"), UsageError);
+  EXPECT_THROW(p.set("func", "LESS"), UsageError);
+  EXPECT_THROW(p.set("nope", "1"), UsageError);
+  EXPECT_THROW(parse_assignment("radius"), UsageError);
+  EXPECT_THROW(parse_assignment("=1"), UsageError);
+  EXPECT_EQ(parse_assignment("a=b=c"), std::make_pair(std::string("a"), std::string("b=c")));
+  EXPECT_DOUBLE_EQ(p.num("radius"), 0.5) << "a rejected value leaves the old one";
+}
+
+TEST(Params, AcceptsBoundsAndNormalises) {
+  const auto s = specs();
+  ParamValues p(s);
+  p.set("radius", "1");
+  p.set("ref", "255");
+  p.set("func", "equal");
+  EXPECT_DOUBLE_EQ(p.num("radius"), 1.0);
+  EXPECT_EQ(p.integer("ref"), 255);
+  EXPECT_EQ(p.choice_value("func"), 514);
+  p.reset();
+  EXPECT_EQ(p.text("func"), "less");
+}
+
+TEST(Params, ListingFormat) {
+  const auto s = specs();
+  EXPECT_EQ(s[0].listing(), "radius\t0.5\t0.1\t1\tsize");
+  EXPECT_EQ(s[1].listing(), "ref\t1\t0\t255\treference");
+  EXPECT_EQ(s[2].listing(), "func\tless\tless|equal\t\tcomparison");
+}
+
+}  // namespace
+}  // namespace cglab

@@ -1,0 +1,12 @@
+#include "support/gl_test_context.h"
+
+namespace cglab::testing {
+
+GLTestContext::GLTestContext(int width, int height, const FramebufferNeeds& needs)
+    : width_(width),
+      height_(height),
+      backend_(create_fitting_headless_backend(ContextRequest{width, height, needs, "test"})) {
+  glViewport(0, 0, width, height);
+}
+
+}  // namespace cglab::testing
