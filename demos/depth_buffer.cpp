@@ -82,9 +82,11 @@ class DepthBuffer final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"depth_buffer",
-            "6 Depth- bzw. Z-Buffer",
-            "the depth buffer read back: raw window depth against linear eye distance under glFrustum",
+    return {
+        .name = "depth_buffer",
+        .section = "6 Depth- bzw. Z-Buffer",
+        .summary = "the depth buffer read back: raw window depth against linear eye distance under glFrustum",
+        .variants =
             {{"planes_color", "8 planes at equally spaced distances between near 1 and far 10", {{"view", "color"}}},
              {"planes_raw",
               "their raw depth z_w: 0.40, 0.70, 0.82, 0.89, 0.93, 0.96, 0.98, 0.99, crowding towards white",
@@ -104,16 +106,17 @@ class DepthBuffer final : public cglab::Demo {
               "near 0.1, far 1000, 16 depth bits: one step spans up to 130 units far away; "
               "the last plane (937.5, z_w 0.999993) rounds to 1, fails GL_LESS and vanishes",
               {{"view", "linear"}, {"near", "0.1"}, {"far", "1000"}, {"depth_bits", "16"}}}},
-            {ParamSpec::choice("scene", "planes", {{"planes", 0}, {"floor", 1}},
-                               "equally spaced planes facing the eye, or a floor receding to the horizon"),
-             ParamSpec::choice(
-                 "view", "raw", {{"color", 0}, {"raw", 1}, {"linear", 2}},
-                 "the colour buffer, raw depth z_w as grey, or the eye distance from near (black) to far (white)"),
-             ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
-             ParamSpec::number("far", 10, 0, 100000, "glFrustum far plane distance (> near)"),
-             ParamSpec::number("fov_y", 60, 10, 150, "vertical field of view in degrees"),
-             ParamSpec::integral("planes", 8, 2, 32, "number of planes"),
-             ParamSpec::choice("depth_bits", "24", {{"16", 16}, {"24", 24}, {"32", 32}}, "bits of the depth buffer")}};
+        .params = {
+            ParamSpec::choice("scene", "planes", {{"planes", 0}, {"floor", 1}},
+                              "equally spaced planes facing the eye, or a floor receding to the horizon"),
+            ParamSpec::choice(
+                "view", "raw", {{"color", 0}, {"raw", 1}, {"linear", 2}},
+                "the colour buffer, raw depth z_w as grey, or the eye distance from near (black) to far (white)"),
+            ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
+            ParamSpec::number("far", 10, 0, 100000, "glFrustum far plane distance (> near)"),
+            ParamSpec::number("fov_y", 60, 10, 150, "vertical field of view in degrees"),
+            ParamSpec::integral("planes", 8, 2, 32, "number of planes"),
+            ParamSpec::choice("depth_bits", "24", {{"16", 16}, {"24", 24}, {"32", 32}}, "bits of the depth buffer")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {

@@ -99,23 +99,26 @@ class DoubleBuffer final : public cglab::Demo {
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
     return {
-        "double_buffer",
-        "6 Buffer-Konzepte: Double Buffer, VSYNC",
-        "what the display scans out: single buffering flickers, double buffering without VSYNC tears",
-        {{"vsync", "double buffering with VSYNC: the swap waits for the vertical blank, one whole frame", {}},
-         {"no_vsync",
-          "double buffering without VSYNC: the swap comes mid-scan, frame N above the tear line, N+1 below",
-          {{"swap_interval", "0"}}},
-         {"single_buffered",
-          "single buffering: below the tear line the half-drawn frame N+1 (no bar yet)",
-          {{"buffering", "single"}}}},
-        {ParamSpec::choice("buffering", "double", {{"double", 0}, {"single", 1}},
-                           "draw into a back buffer and swap, or straight into the front buffer"),
-         ParamSpec::integral("swap_interval", 1, 0, 1, "vertical blanks a swap waits for (0: no VSYNC, 1: VSYNC)"),
-         ParamSpec::choice("show", "scanout", {{"scanout", 0}, {"frame", 1}},
-                           "what the display shows during the refresh (simulated), or the frame as drawn"),
-         ParamSpec::number("tear_line", 0.45, 0, 1, "where the scan was when the frame changed (0: top, 1: bottom)"),
-         ParamSpec::number("speed", 3, 0, 30, "bar speed in screen widths per second")}};
+        .name = "double_buffer",
+        .section = "6 Buffer-Konzepte: Double Buffer, VSYNC",
+        .summary = "what the display scans out: single buffering flickers, double buffering without VSYNC tears",
+        .variants = {{"vsync",
+                      "double buffering with VSYNC: the swap waits for the vertical blank, one whole frame",
+                      {}},
+                     {"no_vsync",
+                      "double buffering without VSYNC: the swap comes mid-scan, frame N above the tear line, N+1 below",
+                      {{"swap_interval", "0"}}},
+                     {"single_buffered",
+                      "single buffering: below the tear line the half-drawn frame N+1 (no bar yet)",
+                      {{"buffering", "single"}}}},
+        .params = {
+            ParamSpec::choice("buffering", "double", {{"double", 0}, {"single", 1}},
+                              "draw into a back buffer and swap, or straight into the front buffer"),
+            ParamSpec::integral("swap_interval", 1, 0, 1, "vertical blanks a swap waits for (0: no VSYNC, 1: VSYNC)"),
+            ParamSpec::choice("show", "scanout", {{"scanout", 0}, {"frame", 1}},
+                              "what the display shows during the refresh (simulated), or the frame as drawn"),
+            ParamSpec::number("tear_line", 0.45, 0, 1, "where the scan was when the frame changed (0: top, 1: bottom)"),
+            ParamSpec::number("speed", 3, 0, 30, "bar speed in screen widths per second")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {

@@ -87,34 +87,41 @@ class FragmentTests final : public cglab::Demo {
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
     return {
-        "fragment_tests",
-        "6 Abfolge der Testoperationen",
-        "scissor, alpha, stencil, depth test, blending, dithering: each stage sees only what the earlier passed",
-        {{"all_stages",
-          "all six stages: clipped by the scissor box, the left end alpha-tested away, a gap at "
-          "the stencil stripe, hidden unblended behind the occluder",
-          {}},
-         {"all_stages_stencil",
-          "the stencil counts: only fragments inside the scissor box that passed the "
-          "alpha test reached the stencil test, also those behind the occluder",
-          {{"view", "stencil"}}},
-         {"no_alpha_test_stencil",
-          "without the alpha test the transparent left end reaches the stencil test too",
-          {{"view", "stencil"}, {"alpha_test", "off"}}},
-         {"no_depth_test", "without the depth test the probe blends over the occluder", {{"depth_test", "off"}}},
-         {"no_scissor_test", "without the scissor test the whole probe is drawn", {{"scissor_test", "off"}}},
-         {"no_stencil_test", "without the stencil test the stripe no longer cuts the probe", {{"stencil_test", "off"}}},
-         {"no_blend", "without blending every fragment that passed is opaque orange", {{"blend", "off"}}}},
-        {ParamSpec::choice(
-             "view", "color", {{"color", 0}, {"stencil", 1}},
-             "the colour buffer, or the stencil counts (0 black, 1 grey, 2 white; the occluder outlined in blue)"),
-         ParamSpec::toggle("scissor_test", true, "1. glEnable(GL_SCISSOR_TEST): the yellow box"),
-         ParamSpec::toggle("alpha_test", true, "2. glEnable(GL_ALPHA_TEST) with glAlphaFunc(GL_GREATER, alpha_ref)"),
-         ParamSpec::number("alpha_ref", 0.25, 0, 1, "glAlphaFunc reference: fragments with alpha <= it are rejected"),
-         ParamSpec::toggle("stencil_test", true, "3. glEnable(GL_STENCIL_TEST): EQUAL 0 fails on the stripe"),
-         ParamSpec::toggle("depth_test", true, "4. glEnable(GL_DEPTH_TEST): the occluder is nearer"),
-         ParamSpec::toggle("blend", true, "5. glEnable(GL_BLEND) with SRC_ALPHA, ONE_MINUS_SRC_ALPHA"),
-         ParamSpec::toggle("dither", true, "6. glEnable(GL_DITHER) (GL's default; no effect on 8-bit Mesa buffers)")}};
+        .name = "fragment_tests",
+        .section = "6 Abfolge der Testoperationen",
+        .summary =
+            "scissor, alpha, stencil, depth test, blending, dithering: each stage sees only what the earlier passed",
+        .variants =
+            {{"all_stages",
+              "all six stages: clipped by the scissor box, the left end alpha-tested away, a gap at "
+              "the stencil stripe, hidden unblended behind the occluder",
+              {}},
+             {"all_stages_stencil",
+              "the stencil counts: only fragments inside the scissor box that passed the "
+              "alpha test reached the stencil test, also those behind the occluder",
+              {{"view", "stencil"}}},
+             {"no_alpha_test_stencil",
+              "without the alpha test the transparent left end reaches the stencil test too",
+              {{"view", "stencil"}, {"alpha_test", "off"}}},
+             {"no_depth_test", "without the depth test the probe blends over the occluder", {{"depth_test", "off"}}},
+             {"no_scissor_test", "without the scissor test the whole probe is drawn", {{"scissor_test", "off"}}},
+             {"no_stencil_test",
+              "without the stencil test the stripe no longer cuts the probe",
+              {{"stencil_test", "off"}}},
+             {"no_blend", "without blending every fragment that passed is opaque orange", {{"blend", "off"}}}},
+        .params = {
+            ParamSpec::choice(
+                "view", "color", {{"color", 0}, {"stencil", 1}},
+                "the colour buffer, or the stencil counts (0 black, 1 grey, 2 white; the occluder outlined in blue)"),
+            ParamSpec::toggle("scissor_test", true, "1. glEnable(GL_SCISSOR_TEST): the yellow box"),
+            ParamSpec::toggle("alpha_test", true, "2. glEnable(GL_ALPHA_TEST) with glAlphaFunc(GL_GREATER, alpha_ref)"),
+            ParamSpec::number("alpha_ref", 0.25, 0, 1,
+                              "glAlphaFunc reference: fragments with alpha <= it are rejected"),
+            ParamSpec::toggle("stencil_test", true, "3. glEnable(GL_STENCIL_TEST): EQUAL 0 fails on the stripe"),
+            ParamSpec::toggle("depth_test", true, "4. glEnable(GL_DEPTH_TEST): the occluder is nearer"),
+            ParamSpec::toggle("blend", true, "5. glEnable(GL_BLEND) with SRC_ALPHA, ONE_MINUS_SRC_ALPHA"),
+            ParamSpec::toggle("dither", true,
+                              "6. glEnable(GL_DITHER) (GL's default; no effect on 8-bit Mesa buffers)")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues&) const override {

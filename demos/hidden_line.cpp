@@ -148,28 +148,32 @@ class HiddenLine final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"hidden_line",
-            "6.3 Stencil Buffer: Hidden Line",
-            "a hidden-line cube: outlines over background-coloured faces, z-fighting and two fixes",
-            {{"naive",
-              "Ohne Korrektur: outlines at the depth of their own faces, z-fighting gaps in the edges",
-              {{"method", "naive"}}},
-             {"stencil", "Mit Stencil Buffer: outline into stencil, fill where stencil != 1, outline again", {}},
-             {"polygon_offset",
-              "glPolygonOffset(1, 1) pushes the faces back: the outlines win",
-              {{"method", "polygon_offset"}}},
-             {"difference",
-              "naive against stencil: red edge pixels lost to z-fighting, grey where both agree",
-              {{"method", "naive"}, {"view", "difference"}}}},
-            {ParamSpec::choice("method", "stencil", {{"naive", 0}, {"stencil", 1}, {"polygon_offset", 2}},
-                               "how the outlines are kept from fighting with their own faces"),
-             ParamSpec::choice("view", "image", {{"image", 0}, {"difference", 1}},
-                               "the picture, or its difference from the stencil method"),
-             ParamSpec::number("rot_x", 25, -180, 180, "rotation of the cube about the x axis (degrees)"),
-             ParamSpec::number("rot_y", 35, -180, 180, "rotation of the cube about the y axis (degrees)"),
-             ParamSpec::number("line_width", 1, 1, 8, "glLineWidth of the outlines (pixels)"),
-             ParamSpec::number("offset_factor", 1, -4, 16, "glPolygonOffset factor (times the face's depth slope)"),
-             ParamSpec::number("offset_units", 1, -16, 256, "glPolygonOffset units (times the smallest depth step)")}};
+    return {
+        .name = "hidden_line",
+        .section = "6.3 Stencil Buffer: Hidden Line",
+        .summary = "a hidden-line cube: outlines over background-coloured faces, z-fighting and two fixes",
+        .variants = {{"naive",
+                      "Ohne Korrektur: outlines at the depth of their own faces, z-fighting gaps in the edges",
+                      {{"method", "naive"}}},
+                     {"stencil",
+                      "Mit Stencil Buffer: outline into stencil, fill where stencil != 1, outline again",
+                      {}},
+                     {"polygon_offset",
+                      "glPolygonOffset(1, 1) pushes the faces back: the outlines win",
+                      {{"method", "polygon_offset"}}},
+                     {"difference",
+                      "naive against stencil: red edge pixels lost to z-fighting, grey where both agree",
+                      {{"method", "naive"}, {"view", "difference"}}}},
+        .params = {
+            ParamSpec::choice("method", "stencil", {{"naive", 0}, {"stencil", 1}, {"polygon_offset", 2}},
+                              "how the outlines are kept from fighting with their own faces"),
+            ParamSpec::choice("view", "image", {{"image", 0}, {"difference", 1}},
+                              "the picture, or its difference from the stencil method"),
+            ParamSpec::number("rot_x", 25, -180, 180, "rotation of the cube about the x axis (degrees)"),
+            ParamSpec::number("rot_y", 35, -180, 180, "rotation of the cube about the y axis (degrees)"),
+            ParamSpec::number("line_width", 1, 1, 8, "glLineWidth of the outlines (pixels)"),
+            ParamSpec::number("offset_factor", 1, -4, 16, "glPolygonOffset factor (times the face's depth slope)"),
+            ParamSpec::number("offset_units", 1, -16, 256, "glPolygonOffset units (times the smallest depth step)")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues&) const override {

@@ -21,22 +21,23 @@ class PhongVsBlinn final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {
-        "phong_vs_blinn",
-        "7.2 Blinn-Reflexionsmodell",
-        "Phong (r.a)^S, Blinn (h.N)^S with the same S, Blinn with a higher exponent (about 4 S)",
-        {{"three_spheres", "Phong S = 16 | Blinn S = 16 | Blinn S = 64", {}},
-         {"oblique_light",
-          "light from the side: Blinn's highlight is stretched, no exponent matches exactly",
-          {{"light_x", "-2.5"}, {"light_y", "0.4"}}},
-         {"sharp_highlight", "Phong S = 32 | Blinn S = 32 | Blinn S = 128", {{"shininess", "32"}}}},
-        {ParamSpec::choice("view", "three", {{"three", 0}, {"phong", 1}, {"blinn", 2}},
-                           "three: Phong, Blinn, Blinn x factor; phong or blinn (x factor): one large sphere"),
-         ParamSpec::number("shininess", 16, 1, 128, "S of the Phong sphere and the first Blinn sphere"),
-         ParamSpec::number("blinn_factor", 4, 1, 8, "the third sphere's exponent is blinn_factor * S (<= 128)"),
-         ParamSpec::number("diffuse", 0.35, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
-         ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
-         ParamSpec::number("light_y", 0.5, -3, 3, "direction to the light (x, y, 1), w = 0"), cglab::slices_param(64)}};
+    return {.name = "phong_vs_blinn",
+            .section = "7.2 Blinn-Reflexionsmodell",
+            .summary = "Phong (r.a)^S, Blinn (h.N)^S with the same S, Blinn with a higher exponent (about 4 S)",
+            .variants = {{"three_spheres", "Phong S = 16 | Blinn S = 16 | Blinn S = 64", {}},
+                         {"oblique_light",
+                          "light from the side: Blinn's highlight is stretched, no exponent matches exactly",
+                          {{"light_x", "-2.5"}, {"light_y", "0.4"}}},
+                         {"sharp_highlight", "Phong S = 32 | Blinn S = 32 | Blinn S = 128", {{"shininess", "32"}}}},
+            .params = {
+                ParamSpec::choice("view", "three", {{"three", 0}, {"phong", 1}, {"blinn", 2}},
+                                  "three: Phong, Blinn, Blinn x factor; phong or blinn (x factor): one large sphere"),
+                ParamSpec::number("shininess", 16, 1, 128, "S of the Phong sphere and the first Blinn sphere"),
+                ParamSpec::number("blinn_factor", 4, 1, 8, "the third sphere's exponent is blinn_factor * S (<= 128)"),
+                ParamSpec::number("diffuse", 0.35, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
+                ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
+                ParamSpec::number("light_y", 0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
+                cglab::slices_param(64)}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }

@@ -16,24 +16,25 @@ class SpecularExponent final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {
-        "specular_exponent",
-        "7.2 Spiegelnde Reflexion: Auswirkung des Spiegelungsexponenten",
-        "the specular exponent S from 1 to 128: wide highlights for small S, point-like for large S",
-        {{"gouraud", "S = 1 .. 128 with fixed-function lighting per vertex (Blinn's (h.N)^S)", {}},
-         {"per_pixel", "the same with per-pixel lighting: the sharp highlights are round", {{"shading", "per_pixel"}}},
-         {"phong_term",
-          "per pixel with the lecture's (r.a)^S: smaller highlights than Blinn's at the same S",
-          {{"shading", "per_pixel"}, {"reflection", "phong"}}},
-         {"specular_only",
-          "only I_in k_s (h.N)^S, per pixel: the highlight's size alone",
-          {{"shading", "per_pixel"}, {"diffuse", "0"}}}},
-        cglab::with_lit_scene_params(
-            {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
-             ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
-             ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
-             ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0")},
-            "gouraud", 32)};
+    return {.name = "specular_exponent",
+            .section = "7.2 Spiegelnde Reflexion: Auswirkung des Spiegelungsexponenten",
+            .summary = "the specular exponent S from 1 to 128: wide highlights for small S, point-like for large S",
+            .variants = {{"gouraud", "S = 1 .. 128 with fixed-function lighting per vertex (Blinn's (h.N)^S)", {}},
+                         {"per_pixel",
+                          "the same with per-pixel lighting: the sharp highlights are round",
+                          {{"shading", "per_pixel"}}},
+                         {"phong_term",
+                          "per pixel with the lecture's (r.a)^S: smaller highlights than Blinn's at the same S",
+                          {{"shading", "per_pixel"}, {"reflection", "phong"}}},
+                         {"specular_only",
+                          "only I_in k_s (h.N)^S, per pixel: the highlight's size alone",
+                          {{"shading", "per_pixel"}, {"diffuse", "0"}}}},
+            .params = cglab::with_lit_scene_params(
+                {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
+                 ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
+                 ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
+                 ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0")},
+                "gouraud", 32)};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }

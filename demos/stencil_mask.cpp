@@ -72,23 +72,25 @@ class StencilMask final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"stencil_mask",
-            "6.3 Stencil Buffer",
-            "a star written into a 1-bit stencil buffer masks the scene",
-            {{"color_without_stencil", "the colour buffer without the stencil test", {{"stencil_test", "off"}}},
-             {"stencil_buffer", "the stencil buffer made visible: white where it holds 1", {{"view", "stencil"}}},
-             {"color_with_stencil", "the colour buffer with the stencil test: only the star shows the scene", {}}},
-            {ParamSpec::toggle("stencil_test", true, "glEnable(GL_STENCIL_TEST) for the scene pass"),
-             ParamSpec::choice("view", "color", {{"color", 0}, {"stencil", 1}},
-                               "show the colour buffer or the stencil buffer after the scene pass"),
-             ParamSpec::choice("func", "equal", cglab::stencil_funcs(), "glStencilFunc comparison"),
-             ParamSpec::integral("ref", 1, 0, 1, "glStencilFunc reference value (1 bit)"),
-             ParamSpec::integral("mask", 1, 0, 1, "glStencilFunc mask (1 bit)"),
-             ParamSpec::choice("sfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil test failed"),
-             ParamSpec::choice("dpfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil passed, depth failed"),
-             ParamSpec::choice("dppass", "keep", cglab::stencil_ops(), "glStencilOp: stencil and depth passed"),
-             ParamSpec::toggle("depth_test", false, "glEnable(GL_DEPTH_TEST) for the scene (needs a depth buffer)"),
-             ParamSpec::number("star_radius", 0.85, 0.1, 1.0, "size of the stencil star")}};
+    return {.name = "stencil_mask",
+            .section = "6.3 Stencil Buffer",
+            .summary = "a star written into a 1-bit stencil buffer masks the scene",
+            .variants =
+                {{"color_without_stencil", "the colour buffer without the stencil test", {{"stencil_test", "off"}}},
+                 {"stencil_buffer", "the stencil buffer made visible: white where it holds 1", {{"view", "stencil"}}},
+                 {"color_with_stencil", "the colour buffer with the stencil test: only the star shows the scene", {}}},
+            .params = {
+                ParamSpec::toggle("stencil_test", true, "glEnable(GL_STENCIL_TEST) for the scene pass"),
+                ParamSpec::choice("view", "color", {{"color", 0}, {"stencil", 1}},
+                                  "show the colour buffer or the stencil buffer after the scene pass"),
+                ParamSpec::choice("func", "equal", cglab::stencil_funcs(), "glStencilFunc comparison"),
+                ParamSpec::integral("ref", 1, 0, 1, "glStencilFunc reference value (1 bit)"),
+                ParamSpec::integral("mask", 1, 0, 1, "glStencilFunc mask (1 bit)"),
+                ParamSpec::choice("sfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil test failed"),
+                ParamSpec::choice("dpfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil passed, depth failed"),
+                ParamSpec::choice("dppass", "keep", cglab::stencil_ops(), "glStencilOp: stencil and depth passed"),
+                ParamSpec::toggle("depth_test", false, "glEnable(GL_DEPTH_TEST) for the scene (needs a depth buffer)"),
+                ParamSpec::number("star_radius", 0.85, 0.1, 1.0, "size of the stencil star")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {
@@ -152,13 +154,13 @@ class StencilMask final : public cglab::Demo {
   void bench(cglab::BenchRunner& runner) override {
     const cglab::BenchSample reference = runner.measure({});
     runner.row("framebuffer", "stencil8", reference, reference.image);
-    cglab::FramebufferNeeds depth_stencil{24, 8, 0, 0, false};
+    cglab::FramebufferNeeds depth_stencil{.depth_bits = 24, .stencil_bits = 8};
     runner.row("framebuffer", "depth24+stencil8", runner.measure({}, &depth_stencil), reference.image);
-    cglab::FramebufferNeeds with_accum{24, 8, 16, 0, false};
+    cglab::FramebufferNeeds with_accum{.depth_bits = 24, .stencil_bits = 8, .accum_bits = 16};
     if (runner.backend_offers(with_accum)) {
       runner.row("framebuffer", "depth24+stencil8+accum16", runner.measure({}, &with_accum), reference.image);
     }
-    cglab::FramebufferNeeds multisampled{24, 8, 0, 4, false};
+    cglab::FramebufferNeeds multisampled{.depth_bits = 24, .stencil_bits = 8, .samples = 4};
     if (runner.backend_offers(multisampled)) {
       runner.row("framebuffer", "depth24+stencil8+4samples", runner.measure({}, &multisampled), reference.image);
     }

@@ -65,27 +65,30 @@ class StencilOps final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"stencil_ops",
-            "6.3 Stencil Buffer",
+    return {
+        .name = "stencil_ops",
+        .section = "6.3 Stencil Buffer",
+        .summary =
             "every glStencilFunc comparison and glStencilOp action on overlapping shapes, stencil values made visible",
-            variants(),
-            {ParamSpec::choice("view", "stencil", {{"color", 0}, {"stencil", 1}},
-                               "show the colour buffer or the stencil values (one GL_EQUAL pass per value)"),
-             ParamSpec::choice("start", "uniform", {{"uniform", 0}, {"bands", 1}},
-                               "stencil before the shapes: start_value everywhere, or 8 bands start_value+0..7"),
-             ParamSpec::integral("start_value", 0, 0, 255, "first stencil value (glClearStencil, or band 0)"),
-             ParamSpec::choice("shape", "flower", {{"flower", 0}, {"bars", 1}},
-                               "overlapping discs around the centre, or nested bars across all bands"),
-             ParamSpec::integral("shapes", 4, 1, 8, "number of overlapping shapes"),
-             ParamSpec::choice("func", "always", cglab::stencil_funcs(), "glStencilFunc comparison"),
-             ParamSpec::integral("ref", 0, 0, 255, "glStencilFunc reference value"),
-             ParamSpec::integral("value_mask", 255, 0, 255, "glStencilFunc mask: the bits compared"),
-             ParamSpec::integral("write_mask", 255, 0, 255, "glStencilMask: the bits glStencilOp may change"),
-             ParamSpec::choice("sfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil test failed"),
-             ParamSpec::choice("dpfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil passed, depth failed"),
-             ParamSpec::choice("dppass", "incr", cglab::stencil_ops(), "glStencilOp: stencil and depth passed"),
-             ParamSpec::toggle("occluder", false, "a nearer rectangle over the lower half and GL_DEPTH_TEST (dpfail)"),
-             ParamSpec::integral("levels", 4, 1, 128, "stencil view: the count shown as white (or full red below 0)")}};
+        .variants = variants(),
+        .params = {
+            ParamSpec::choice("view", "stencil", {{"color", 0}, {"stencil", 1}},
+                              "show the colour buffer or the stencil values (one GL_EQUAL pass per value)"),
+            ParamSpec::choice("start", "uniform", {{"uniform", 0}, {"bands", 1}},
+                              "stencil before the shapes: start_value everywhere, or 8 bands start_value+0..7"),
+            ParamSpec::integral("start_value", 0, 0, 255, "first stencil value (glClearStencil, or band 0)"),
+            ParamSpec::choice("shape", "flower", {{"flower", 0}, {"bars", 1}},
+                              "overlapping discs around the centre, or nested bars across all bands"),
+            ParamSpec::integral("shapes", 4, 1, 8, "number of overlapping shapes"),
+            ParamSpec::choice("func", "always", cglab::stencil_funcs(), "glStencilFunc comparison"),
+            ParamSpec::integral("ref", 0, 0, 255, "glStencilFunc reference value"),
+            ParamSpec::integral("value_mask", 255, 0, 255, "glStencilFunc mask: the bits compared"),
+            ParamSpec::integral("write_mask", 255, 0, 255, "glStencilMask: the bits glStencilOp may change"),
+            ParamSpec::choice("sfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil test failed"),
+            ParamSpec::choice("dpfail", "keep", cglab::stencil_ops(), "glStencilOp: stencil passed, depth failed"),
+            ParamSpec::choice("dppass", "incr", cglab::stencil_ops(), "glStencilOp: stencil and depth passed"),
+            ParamSpec::toggle("occluder", false, "a nearer rectangle over the lower half and GL_DEPTH_TEST (dpfail)"),
+            ParamSpec::integral("levels", 4, 1, 128, "stencil view: the count shown as white (or full red below 0)")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {

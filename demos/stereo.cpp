@@ -116,20 +116,22 @@ class Stereo final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"stereo",
-            "6 Buffer-Konzepte: Stereo-Buffer",
-            "one picture per eye: quad-buffered stereo where offered, else a red/cyan anaglyph with glColorMask",
+    return {
+        .name = "stereo",
+        .section = "6 Buffer-Konzepte: Stereo-Buffer",
+        .summary = "one picture per eye: quad-buffered stereo where offered, else a red/cyan anaglyph with glColorMask",
+        .variants =
             {{"anaglyph",
               "red/cyan anaglyph: left eye in red, right eye in green+blue; the middle card on the convergence plane",
               {}},
              {"left_eye", "the left eye's picture", {{"view", "left_eye"}}},
              {"right_eye", "the right eye's picture", {{"view", "right_eye"}}},
              {"side_by_side", "left eye on the left, right eye on the right", {{"view", "side_by_side"}}}},
-            {ParamSpec::number("eye_separation", 0.3, 0, 2, "distance between the eyes (scene units)"),
-             ParamSpec::number("convergence", 6, 1, 50, "eye distance of the plane with zero parallax"),
-             ParamSpec::choice(
-                 "view", "anaglyph", {{"anaglyph", 0}, {"left_eye", 1}, {"right_eye", 2}, {"side_by_side", 3}},
-                 "anaglyph (or quad-buffered stereo where the context has it), one eye, or both side by side")}};
+        .params = {ParamSpec::number("eye_separation", 0.3, 0, 2, "distance between the eyes (scene units)"),
+                   ParamSpec::number("convergence", 6, 1, 50, "eye distance of the plane with zero parallax"),
+                   ParamSpec::choice(
+                       "view", "anaglyph", {{"anaglyph", 0}, {"left_eye", 1}, {"right_eye", 2}, {"side_by_side", 3}},
+                       "anaglyph (or quad-buffered stereo where the context has it), one eye, or both side by side")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues&) const override {

@@ -263,9 +263,12 @@ class ZFighting final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    return {"zfighting",
-            "6 Buffer-Konzepte: Depth Buffer, z-Fighting",
+    return {
+        .name = "zfighting",
+        .section = "6 Buffer-Konzepte: Depth Buffer, z-Fighting",
+        .summary =
             "two (nearly) coplanar planes of different colour fight where the depth buffer cannot tell them apart",
+        .variants =
             {{"coplanar", "separation 0: both planes have the same depth, the red one shows through everywhere", {}},
              {"near_coplanar",
               "separation 0.001 (16 bits, near 1): clean in front, stripes behind, where Δz = z²(f-n)/(f·n·2^16) "
@@ -282,15 +285,15 @@ class ZFighting final : public cglab::Demo {
               "16 bits: measured minimal separation (white dots) against the predicted Δz (lines), log-log",
               {{"view", "plot"}}},
              {"plot_24bit", "the plot for a 24-bit depth buffer", {{"view", "plot"}, {"depth_bits", "24"}}}},
-            {ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
-             ParamSpec::number("far", 100, 0, 1e6, "glFrustum far plane distance (> near)"),
-             ParamSpec::number("distance", 10, 0.01, 1e5, "eye distance of the planes' centre"),
-             ParamSpec::number("separation", 0, 0, 1e4, "how much nearer to the eye the green plane is"),
-             ParamSpec::number("tilt", 60, 0, 80, "degrees the planes lean back (0: facing the eye)"),
-             ParamSpec::choice("depth_bits", "16", {{"16", 16}, {"24", 24}, {"32", 32}},
-                               "bits of the depth buffer (32: EGL only; OSMesa offers 16 and 24)"),
-             ParamSpec::choice("view", "scene", {{"scene", 0}, {"plot", 1}},
-                               "the planes, or the measured-versus-predicted plot")}};
+        .params = {ParamSpec::number("near", 1, 0, 1000, "glFrustum near plane distance (> 0)"),
+                   ParamSpec::number("far", 100, 0, 1e6, "glFrustum far plane distance (> near)"),
+                   ParamSpec::number("distance", 10, 0.01, 1e5, "eye distance of the planes' centre"),
+                   ParamSpec::number("separation", 0, 0, 1e4, "how much nearer to the eye the green plane is"),
+                   ParamSpec::number("tilt", 60, 0, 80, "degrees the planes lean back (0: facing the eye)"),
+                   ParamSpec::choice("depth_bits", "16", {{"16", 16}, {"24", 24}, {"32", 32}},
+                                     "bits of the depth buffer (32: EGL only; OSMesa offers 16 and 24)"),
+                   ParamSpec::choice("view", "scene", {{"scene", 0}, {"plot", 1}},
+                                     "the planes, or the measured-versus-predicted plot")}};
   }
 
   cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override {

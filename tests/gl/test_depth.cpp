@@ -24,7 +24,7 @@ constexpr double kTop = 0.5;  // the frustum's half height (and width) at distan
 std::unique_ptr<cglab::testing::GLTestContext> context_with_depth(int bits) {
   try {
     auto ctx =
-        std::make_unique<cglab::testing::GLTestContext>(kSize, kSize, cglab::FramebufferNeeds{bits, 0, 0, 0, false});
+        std::make_unique<cglab::testing::GLTestContext>(kSize, kSize, cglab::FramebufferNeeds{.depth_bits = bits});
     GLint got = 0;
     glGetIntegerv(GL_DEPTH_BITS, &got);
     return got == bits ? std::move(ctx) : nullptr;

@@ -18,7 +18,7 @@ constexpr int kWidth = 64, kHeight = 4, kHalf = kWidth / 2;
 
 class FragmentOrder : public ::testing::Test {
  protected:
-  FragmentOrder() : ctx_(kWidth, kHeight, cglab::FramebufferNeeds{24, 8, 0, 0, false}) {
+  FragmentOrder() : ctx_(kWidth, kHeight, cglab::FramebufferNeeds{.depth_bits = 24, .stencil_bits = 8}) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glOrtho(0, kWidth, 0, kHeight, -1, 1);  // looks down -z: a larger z is nearer

@@ -65,7 +65,7 @@ std::string describe(const st::State& s) {
 
 class StencilOps : public ::testing::Test {
  protected:
-  StencilOps() : ctx_(kWidth, kHeight, cglab::FramebufferNeeds{24, 8, 0, 0, false}) {
+  StencilOps() : ctx_(kWidth, kHeight, cglab::FramebufferNeeds{.depth_bits = 24, .stencil_bits = 8}) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glOrtho(0, kWidth, 0, kHeight, -1, 1);
