@@ -11,9 +11,9 @@
 // reference of the first sphere. --bench sweeps blinn_factor against a Phong render. Both terms need the per-pixel
 // shader: fixed-function GL computes only Blinn's, so this demo always draws per pixel.
 #include "app/demo.h"
-#include "app/frame_runner.h"
 #include "core/errors.h"
 #include "lighting/lit_scene.h"
+#include "toolkit/readback.h"
 
 namespace {
 

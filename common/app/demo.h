@@ -3,6 +3,7 @@
 // One line registers it: CGLAB_DEMO(ClassName) at the end of demos/<name>.cpp.
 #pragma once
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <utility>
@@ -51,6 +52,16 @@ class BenchRunner {
                    const Image& reference) = 0;
 };
 
+// An action of the demo's own besides rendering, offered as a command-line option, e.g.
+// `color_models --convert hsv=60,1,0.5`. run() prints its result to `out`, or throws UsageError
+// for a bad value; the program then exits without rendering.
+struct DemoCommand {
+  std::string option;      // "--convert"
+  std::string value_name;  // "MODEL=a,b,c", shown in --help
+  std::string help;
+  std::function<void(const std::string& value, std::ostream& out)> run;
+};
+
 class Demo {
  public:
   virtual ~Demo() = default;
@@ -69,6 +80,8 @@ class Demo {
   virtual Metrics metrics(const Frame&) { return {}; }
   // The quality sweep of --bench. The default times every variant.
   virtual void bench(BenchRunner& runner);
+  // Command-line actions of the demo's own (none by default).
+  virtual std::vector<DemoCommand> commands() const { return {}; }
 };
 
 using DemoFactory = std::function<std::unique_ptr<Demo>()>;

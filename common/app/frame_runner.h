@@ -16,9 +16,6 @@ void configure(ParamValues& params, const Demo& demo, const Variant& variant, co
 // `settings` over the current values; then the demo's validate(). Throws UsageError.
 void apply(ParamValues& params, const Demo& demo, const Settings& settings);
 
-// The colour buffer read back, top row first.
-Image read_frame(int width, int height);
-
 class FrameRunner {
  public:
   // Loads GL through `backend` (whose context holds `needs`) and runs the demo's init().

@@ -383,6 +383,11 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
     app.add_option("--diff", o.diff, "with --compare: write the amplified difference to FILE.png");
     app.add_flag("--json", o.json, "print one JSON object about the run");
     app.add_flag("--bench", o.bench, "print the quality sweep as CSV");
+    const std::vector<DemoCommand> commands = factory()->commands();
+    std::vector<std::string> command_values(commands.size());
+    for (size_t i = 0; i < commands.size(); ++i) {
+      app.add_option(commands[i].option, command_values[i], commands[i].help)->type_name(commands[i].value_name);
+    }
     app.footer(kControls);
     try {
       app.parse(argc, argv);
@@ -406,6 +411,14 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
     if (!o.diff.empty() && o.compare.empty()) throw UsageError("--diff needs --compare");
     if (!std::isfinite(o.time)) throw UsageError("--time must be a finite number");
     parse_size(o);
+    for (size_t i = 0; i < commands.size(); ++i) {
+      if (app.get_option(commands[i].option)->count() == 0) continue;
+      size_t given = 0;
+      for (const CLI::Option* option : app.get_options()) given += option->count();
+      if (given != 1) throw UsageError(commands[i].option + " takes no other options");
+      commands[i].run(command_values[i], std::cout);
+      return 0;
+    }
     Program program(factory, std::move(o));
     return program.run();
   } catch (const UsageError& e) {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include "app/frame_runner.h"
 #include "core/errors.h"
 #include "lighting/gl_state.h"
+#include "toolkit/readback.h"
 
 namespace cglab {
 

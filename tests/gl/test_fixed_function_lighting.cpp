@@ -5,10 +5,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/frame_runner.h"
 #include "lighting/gl_state.h"
 #include "support/gl_test_context.h"
 #include "support/lighting_scene.h"
+#include "toolkit/readback.h"
 
 namespace cglab {
 namespace {

@@ -11,13 +11,13 @@
 #include <cstdio>
 #include <fstream>
 
-#include "app/frame_runner.h"
 #include "core/errors.h"
 #include "geometry/mesh.h"
 #include "lighting/gl_state.h"
 #include "lighting/phong_shader.h"
 #include "support/gl_test_context.h"
 #include "support/lighting_scene.h"
+#include "toolkit/readback.h"
 #include "toolkit/shader.h"
 
 namespace cglab {
