@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SUITE = $(BUILD)/bin/cglab_suite --bin $(BUILD)/bin --demos $(BUILD)/demos.txt --golden golden
 
-.PHONY: all deps configure build test gallery golden bench clean
+.PHONY: all deps configure build test gallery golden bench format clean
 
 all: build
 
@@ -29,8 +29,12 @@ gallery: build
 golden: build
 	$(SUITE) --out out/golden golden
 
+# `make bench DEMO=name` benches one demo (no process-cost rows).
 bench: build
-	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa
+	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa --plots tools/plots $(if $(DEMO),--only $(DEMO))
+
+format:
+	git ls-files -z '*.cpp' '*.h' '*.c' | xargs -0 clang-format -i
 
 clean:
 	rm -rf $(BUILD) out

@@ -3,9 +3,10 @@
 //   gallery: render on the given backends, compare with the goldens, write index.html, report.json
 //            and a summary table; exit 1 when any image differs.
 //   golden:  render on osmesa (egl without OSMesa) and rewrite only the goldens that are missing or fail (never in CI).
-//   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, and the cost of a
-//            render process against a bare OSMesa program into <out>/process.csv (the programs
-//            take turns run by run).
+//   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, plotted into
+//            <out>/<demo>.png by <plots>/<demo>.gp where the demo has such a gnuplot script, and the
+//            cost of a render process against a bare OSMesa program into <out>/process.csv (the
+//            programs take turns run by run). --only DEMO benches one demo and skips the process cost.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -208,9 +209,24 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-int bench(const Paths& paths, const std::string& bare_osmesa, const std::string& out, int runs) {
+// <plots>/<demo>.gp, run as gnuplot -e "csv='<out>/<demo>.csv'; png='<out>/<demo>.png'" <script>.
+void plot(const std::string& script, const std::string& csv, const std::string& png) {
+  const ProcessResult r = run_process({"gnuplot", "-e", "csv='" + csv + "'; png='" + png + "'", script});
+  if (r.exit_code != 0) {
+    throw RuntimeError("gnuplot " + script + " failed (install gnuplot-nox): " + r.err.substr(0, r.err.find('\n')));
+  }
+  std::cout << "plotted " << png << "\n";
+}
+
+int bench(const Paths& paths, const std::string& bare_osmesa, const std::string& plots, const std::string& only,
+          const std::string& out, int runs) {
   make_folders(out);
-  for (const auto& demo : demos(paths)) {
+  std::vector<std::string> benched = demos(paths);
+  if (!only.empty()) {
+    if (std::find(benched.begin(), benched.end(), only) == benched.end()) throw UsageError("no demo " + only);
+    benched = {only};
+  }
+  for (const auto& demo : benched) {
     std::ostringstream csv;
     bool header = false;
     for (const auto& backend : backends(paths, demo)) {
@@ -227,7 +243,11 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
     }
     write_text_atomic(out + "/" + demo + ".csv", csv.str());
     std::cout << "== " << demo << "\n" << csv.str();
+    const std::string script = plots + "/" + demo + ".gp";
+    if (!plots.empty() && std::filesystem::exists(script))
+      plot(script, out + "/" + demo + ".csv", out + "/" + demo + ".png");
   }
+  if (!only.empty()) return 0;
   // The cost of one headless render process, start to PNG written, against the bare OSMesa
   // baseline. The programs take turns, so a change in the machine's load hits all of them alike.
   const std::string png = out + "/process.png", size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
@@ -285,6 +305,9 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "every demo's --bench, and the render-process cost");
   bench_cmd->add_option("--bare-osmesa", bare, "the bare OSMesa baseline program (left out where not built)");
   bench_cmd->add_option("--runs", runs, "process runs per program")->check(CLI::PositiveNumber);
+  std::string plots, only;
+  bench_cmd->add_option("--plots", plots, "folder of gnuplot scripts <demo>.gp (tools/plots)");
+  bench_cmd->add_option("--only", only, "bench this demo only");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -294,8 +317,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, out);
-    if (bench_cmd->parsed()) return bench(paths, bare, out, runs);
+    if (bench_cmd->parsed()) return bench(paths, bare, plots, only, out, runs);
     return golden(paths, out);
+  } catch (const cglab::UsageError& e) {
+    std::cerr << "cglab_suite: usage: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "cglab_suite: error: " << e.what() << "\n";
     return 1;
