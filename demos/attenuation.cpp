@@ -12,13 +12,12 @@
 // distances. The metrics give each sphere's attenuation factor at its centre. close_light puts
 // the light just in front of the wall: a bright spot whose size the per-vertex lighting of a
 // coarse wall (shading=gouraud, few slices) misses.
-#include "app/demo.h"
 #include "core/errors.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 
 namespace {
 
-class Attenuation final : public cglab::Demo {
+class Attenuation final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -64,10 +63,8 @@ class Attenuation final : public cglab::Demo {
             "gouraud", 48)};
   }
 
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
-
   void validate(const cglab::ParamValues& p) const override {
-    cglab::validate_shading(p);
+    LitDemo::validate(p);
     if (p.text("attenuation") == "gl" && p.num("kc") + p.num("kl") + p.num("kq") == 0) {
       throw cglab::UsageError("attenuation=gl needs kc, kl or kq > 0 (all 0 divides by 0)");
     }
@@ -94,7 +91,7 @@ class Attenuation final : public cglab::Demo {
     glEnable(GL_LIGHTING);
 
     scene_.shading.begin(p);
-    cglab::draw_wall(scene_.meshes.square(p.integer("slices")), scene_.view(), {0.55f, 0.55f, 0.6f, 1});
+    scene_.draw_wall(p.integer("slices"), {0.55f, 0.55f, 0.6f, 1});
 
     const GLfloat sphere_colour[4] = {0.85f, 0.45f, 0.2f, 1}, white[4] = {0.6f, 0.6f, 0.6f, 1};
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, sphere_colour);
@@ -111,7 +108,7 @@ class Attenuation final : public cglab::Demo {
 
   // The factor 1/(kc + kl d + kq d^2) at each sphere's centre, nearest first.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = scene_.reference_metrics(f);
+    cglab::Metrics m = LitDemo::metrics(f);
     const Factors k = factors(f.params);
     const std::vector<cglab::SphereProbe>& spheres = scene_.spheres();
     const cglab::lighting::Light& light = spheres.front().state.lights[0];
@@ -123,8 +120,6 @@ class Attenuation final : public cglab::Demo {
     return m;
   }
 
-  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
-
  private:
   struct Factors {
     GLfloat constant, linear, quadratic;
@@ -134,8 +129,6 @@ class Attenuation final : public cglab::Demo {
     if (p.text("attenuation") == "lecture") return {GLfloat(p.num("epsilon")), 1, 0};  // 1 / (eps + d)
     return {GLfloat(p.num("kc")), GLfloat(p.num("kl")), GLfloat(p.num("kq"))};
   }
-
-  cglab::LitScene scene_;
 };
 
 }  // namespace

@@ -11,13 +11,12 @@
 //        I = I_a k_a + I_in (l_N . -l)^t (k_d (l.N) + k_s (r.a)^S)
 // spot_gouraud shows the lecture's "Probleme bei Spotlights: Ausfransen der Raender": lit per
 // vertex on a coarse wall, the cone's edge follows the mesh.
-#include "app/demo.h"
 #include "core/errors.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 
 namespace {
 
-class LightSources final : public cglab::Demo {
+class LightSources final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -51,10 +50,8 @@ class LightSources final : public cglab::Demo {
                 "per_pixel", 48)};
   }
 
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
-
   void validate(const cglab::ParamValues& p) const override {
-    cglab::validate_shading(p);
+    LitDemo::validate(p);
     const double cutoff = p.num("spot_cutoff");
     if (cutoff > 90 && cutoff != 180) {
       throw cglab::UsageError("spot_cutoff must be 0..90 degrees or exactly 180 (no spot), got " +
@@ -76,6 +73,8 @@ class LightSources final : public cglab::Demo {
     if (type == "headlight") position = {0, 0, 0, 1};  // the eye
     glLightfv(GL_LIGHT0, GL_POSITION, &position[0]);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, type == "headlight" ? GL_TRUE : GL_FALSE);
+    const GLfloat scene_ambient[4] = {0.08f, 0.08f, 0.08f, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
     if (type == "spot") {
       const glm::vec3 target(p.num("spot_x") * scene_.aspect(), p.num("spot_y"), cglab::kWallZ);
       const glm::vec3 direction = target - xyz;  // l_N; GL normalizes it
@@ -86,12 +85,10 @@ class LightSources final : public cglab::Demo {
       glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180);  // no spot
     }
     glEnable(GL_LIGHT0);
-    const GLfloat scene_ambient[4] = {0.08f, 0.08f, 0.08f, 1};
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
     glEnable(GL_LIGHTING);
 
     scene_.shading.begin(p);
-    cglab::draw_wall(scene_.meshes.square(p.integer("slices")), scene_.view(), {0.6f, 0.6f, 0.65f, 1});
+    scene_.draw_wall(p.integer("slices"), {0.6f, 0.6f, 0.65f, 1});
 
     const GLfloat colours[3][4] = {{0.2f, 0.45f, 0.9f, 1}, {0.9f, 0.75f, 0.2f, 1}, {0.3f, 0.8f, 0.35f, 1}};
     const GLfloat white[4] = {0.8f, 0.8f, 0.8f, 1};
@@ -106,13 +103,6 @@ class LightSources final : public cglab::Demo {
     if (type == "point" || type == "spot") cglab::draw_light_marker(glm::dvec3(xyz));
     scene_.end();
   }
-
-  cglab::Metrics metrics(const cglab::Frame& f) override { return scene_.reference_metrics(f); }
-
-  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
-
- private:
-  cglab::LitScene scene_;
 };
 
 }  // namespace

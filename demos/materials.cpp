@@ -5,18 +5,17 @@
 // way, glEnable(GL_COLOR_MATERIAL) with glColorMaterial(face, mode): glColor then sets the named
 // material property ("glEnable(GL_LIGHTING) setzt glColor ausser Kraft" otherwise).
 //
-// scene=bowl: a sphere cut open and tilted towards the eye. Its inside shows the back faces. With
+// subject=bowl: a sphere cut open and tilted towards the eye. Its inside shows the back faces. With
 // two-sided lighting GL lights them with the back material (orange) and the reversed normal; with
 // one-sided lighting it uses the front material (blue) and the outward normal, which points away
 // from the light: the inside stays dark where it should be lit.
 #include <cmath>
 
-#include "app/demo.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 
 namespace {
 
-class Materials final : public cglab::Demo {
+class Materials final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -31,19 +30,19 @@ class Materials final : public cglab::Demo {
                       {{"two_side", "off"}}},
                      {"kinds",
                       "three materials: matte (S = 2), plastic (white k_s, S = 40), metal (coloured k_s, S = 90)",
-                      {{"scene", "kinds"}}},
+                      {{"subject", "kinds"}}},
                      {"emission",
                       "GL_EMISSION 0, 0.25, 0.5: self-luminous, independent of the light; it lights nothing else",
-                      {{"scene", "emission"}}},
+                      {{"subject", "emission"}}},
                      {"color_material",
                       "glColor sets GL_AMBIENT_AND_DIFFUSE through glColorMaterial",
-                      {{"scene", "color_material"}}},
+                      {{"subject", "color_material"}}},
                      {"color_ignored",
                       "the same glColor calls without GL_COLOR_MATERIAL: lighting ignores them",
-                      {{"scene", "color_material"}, {"color_material", "off"}}}},
+                      {{"subject", "color_material"}, {"color_material", "off"}}}},
         .params = cglab::with_lit_scene_params(
             {ParamSpec::choice(
-                 "scene", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
+                 "subject", "bowl", {{"bowl", 0}, {"kinds", 1}, {"emission", 2}, {"color_material", 3}},
                  "bowl: open object, front/back material; kinds, emission, color_material: three spheres"),
              ParamSpec::toggle("two_side", true, "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE)"),
              ParamSpec::number("opening", 65, 10, 170, "bowl: the angle of the cap cut away, degrees"),
@@ -61,9 +60,6 @@ class Materials final : public cglab::Demo {
             "gouraud", 64)};
   }
 
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
-  void validate(const cglab::ParamValues& p) const override { cglab::validate_shading(p); }
-
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
     scene_.begin(f);
@@ -74,12 +70,12 @@ class Materials final : public cglab::Demo {
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, p.on("two_side") ? GL_TRUE : GL_FALSE);
     glEnable(GL_LIGHTING);
 
-    const std::string& scene = p.text("scene");
-    if (scene == "bowl") {
+    const std::string& subject = p.text("subject");
+    if (subject == "bowl") {
       draw_bowl(p);
-    } else if (scene == "kinds") {
+    } else if (subject == "kinds") {
       draw_kinds(p);
-    } else if (scene == "emission") {
+    } else if (subject == "emission") {
       draw_emission(p);
     } else {
       draw_color_material(p);
@@ -88,14 +84,12 @@ class Materials final : public cglab::Demo {
   }
 
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = scene_.reference_metrics(f);
+    cglab::Metrics m = LitDemo::metrics(f);
     GLboolean two_side = GL_FALSE;
     glGetBooleanv(GL_LIGHT_MODEL_TWO_SIDE, &two_side);
     m.emplace_back("two_side", two_side);
     return m;
   }
-
-  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
 
  private:
   void draw_bowl(const cglab::ParamValues& p) {
@@ -180,8 +174,6 @@ class Materials final : public cglab::Demo {
     scene_.draw_sphere(scene_.meshes.sphere(p.integer("slices")), {(i - 1) * 0.62 * aspect, 0, cglab::kSphereZ},
                        std::min(0.27 * aspect, 0.5));
   }
-
-  cglab::LitScene scene_;
 };
 
 }  // namespace

@@ -8,8 +8,7 @@
 // the light's I_in (glLight GL_DIFFUSE and GL_SPECULAR), the material constants k_a, k_d, k_s and
 // the emission, per colour channel (glMaterial GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION),
 // the exponent S (GL_SHININESS), the light's direction l, and with several lights the sum over them.
-#include "app/demo.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 
 namespace {
 
@@ -38,7 +37,7 @@ std::vector<cglab::ParamSpec> channel_params(const std::string& name, glm::vec3 
           ParamSpec::number(name + "_b", value.b, 0, max, meaning + ", blue")};
 }
 
-class PhongComponents final : public cglab::Demo {
+class PhongComponents final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -90,9 +89,6 @@ class PhongComponents final : public cglab::Demo {
                           {{"shading", "per_pixel"}, {"reflection", "phong"}}}},
             .params = params};
   }
-
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
-  void validate(const cglab::ParamValues& p) const override { cglab::validate_shading(p); }
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
@@ -153,15 +149,10 @@ class PhongComponents final : public cglab::Demo {
   }
 
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    cglab::Metrics m = scene_.reference_metrics(f);
+    cglab::Metrics m = LitDemo::metrics(f);
     m.emplace_back("lights", f.params.integer("lights"));
     return m;
   }
-
-  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
-
- private:
-  cglab::LitScene scene_;
 };
 
 }  // namespace

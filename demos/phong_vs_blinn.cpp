@@ -10,14 +10,13 @@
 // lighting_model.h), and the frame's Blinn spheres are compared, pixel by pixel, with the Phong
 // reference of the first sphere. --bench sweeps blinn_factor against a Phong render. Both terms need the per-pixel
 // shader: fixed-function GL computes only Blinn's, so this demo always draws per pixel.
-#include "app/demo.h"
 #include "core/errors.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 #include "toolkit/readback.h"
 
 namespace {
 
-class PhongVsBlinn final : public cglab::Demo {
+class PhongVsBlinn final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -39,8 +38,6 @@ class PhongVsBlinn final : public cglab::Demo {
                 ParamSpec::number("light_y", 0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
                 cglab::slices_param(64)}};
   }
-
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
 
   void validate(const cglab::ParamValues& p) const override {
     if (p.num("shininess") * p.num("blinn_factor") > 128) {
@@ -90,7 +87,7 @@ class PhongVsBlinn final : public cglab::Demo {
     const cglab::ParamValues& p = f.params;
     const glm::dvec3 light(p.num("light_x"), p.num("light_y"), 1);
     const cglab::lighting::ExponentFit fit = cglab::lighting::fit_blinn_exponent(p.num("shininess"), light, 200);
-    cglab::Metrics m = scene_.reference_metrics(f);
+    cglab::Metrics m = LitDemo::metrics(f);
     m.emplace_back("best_blinn_factor", fit.blinn_exponent / p.num("shininess"));
     m.emplace_back("best_blinn_max_error_lsb", fit.error.max * 255);
     const std::vector<cglab::SphereProbe>& spheres = scene_.spheres();
@@ -124,8 +121,6 @@ class PhongVsBlinn final : public cglab::Demo {
     blinn_sphere.state.front.shininess = scene_.spheres()[0].state.front.shininess;
     return cglab::sphere_reference_error(frame, scene_.view(), {blinn_sphere}, 0.9).rms_lsb;
   }
-
-  cglab::LitScene scene_;
 };
 
 }  // namespace

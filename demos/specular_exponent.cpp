@@ -5,14 +5,13 @@
 //
 // With shading=gouraud GL evaluates the highlight at the vertices only: a sharp highlight
 // (large S) falls between vertices and comes out faceted or too dim; shading=per_pixel does not.
-#include "app/demo.h"
-#include "lighting/lit_scene.h"
+#include "lighting/lit_demo.h"
 
 namespace {
 
 constexpr float kExponents[8] = {1, 2, 4, 8, 16, 32, 64, 128};
 
-class SpecularExponent final : public cglab::Demo {
+class SpecularExponent final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -37,9 +36,6 @@ class SpecularExponent final : public cglab::Demo {
                 "gouraud", 32)};
   }
 
-  cglab::FramebufferNeeds needs(const cglab::ParamValues& p) const override { return cglab::lit_scene_needs(p); }
-  void validate(const cglab::ParamValues& p) const override { cglab::validate_shading(p); }
-
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
     scene_.begin(f);
@@ -63,13 +59,6 @@ class SpecularExponent final : public cglab::Demo {
     scene_.shading.end();
     scene_.end();
   }
-
-  cglab::Metrics metrics(const cglab::Frame& f) override { return scene_.reference_metrics(f); }
-
-  void bench(cglab::BenchRunner& runner) override { cglab::bench_tessellation(runner); }
-
- private:
-  cglab::LitScene scene_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
-# The chapter 7 lighting kit: the lit scene and its parameters, GL's lighting state read back,
-# probes of the drawn spheres against the CPU reference, the per-pixel Phong shader.
-add_library(cglab_lighting STATIC lit_scene.cpp gl_state.cpp probe.cpp phong_shader.cpp)
+# The chapter 7 lighting kit: the demos' base (LitDemo), the lit scene and its parameters, GL's
+# lighting state read back, probes of the drawn spheres against the CPU reference, the per-pixel
+# Phong shader.
+add_library(cglab_lighting STATIC lit_demo.cpp lit_scene.cpp gl_state.cpp probe.cpp phong_shader.cpp)
 cglab_layer(cglab_lighting)
 target_link_libraries(cglab_lighting PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_reference)

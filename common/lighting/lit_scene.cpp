@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
-#include "core/errors.h"
 #include "lighting/gl_state.h"
 #include "toolkit/readback.h"
 
@@ -22,6 +22,21 @@ ParamSpec reflection_param(const std::string& default_value) {
                            "specular term: blinn (h.N)^S as GL computes it, phong (r.a)^S (needs per_pixel)");
 }
 
+lighting::SpecularTerm specular_term(const ParamValues& params) {
+  return params.text("reflection") == "phong" ? lighting::SpecularTerm::phong : lighting::SpecularTerm::blinn;
+}
+
+// glScale shrinks the normals by the radius; GL_RESCALE_NORMAL makes them unit again.
+void draw_scaled_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
+  glPushMatrix();
+  glTranslated(centre.x, centre.y, centre.z);
+  glScaled(radius, radius, radius);
+  glEnable(GL_RESCALE_NORMAL);
+  draw_mesh(unit_sphere);
+  glDisable(GL_RESCALE_NORMAL);
+  glPopMatrix();
+}
+
 }  // namespace
 
 ParamSpec slices_param(int default_value) {
@@ -33,25 +48,6 @@ std::vector<ParamSpec> with_lit_scene_params(std::vector<ParamSpec> own, const s
                                              int default_slices) {
   own.insert(own.end(), {shading_param(default_shading), reflection_param("blinn"), slices_param(default_slices)});
   return own;
-}
-
-lighting::SpecularTerm specular_term(const ParamValues& params) {
-  return params.text("reflection") == "phong" ? lighting::SpecularTerm::phong : lighting::SpecularTerm::blinn;
-}
-
-void validate_shading(const ParamValues& params) {
-  if (params.text("reflection") == "phong" && params.text("shading") != "per_pixel") {
-    throw UsageError("reflection=phong needs shading=per_pixel: fixed-function GL computes only Blinn's (h.N)^S");
-  }
-}
-
-FramebufferNeeds lit_scene_needs(const ParamValues&) {
-  FramebufferNeeds needs;
-  needs.depth_bits = 24;
-  // Whatever the shading: a window keeps its context, and switching to per_pixel there (or to a
-  // variant that uses it) must not need another one.
-  needs.glsl = true;
-  return needs;
 }
 
 void Shading::begin(const ParamValues& params) {
@@ -88,35 +84,14 @@ const Mesh& MeshCache::square(int cells) {
   return square_;
 }
 
-void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
-  glPushMatrix();
-  glTranslated(centre.x, centre.y, centre.z);
-  glScaled(radius, radius, radius);
-  glEnable(GL_RESCALE_NORMAL);
-  draw_mesh(unit_sphere);
-  glDisable(GL_RESCALE_NORMAL);
-  glPopMatrix();
-}
-
-void draw_wall(const Mesh& square, const OrthoView& view, const GLfloat (&colour)[4]) {
-  const GLfloat black[4] = {0, 0, 0, 1};
-  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colour);
-  glMaterialfv(GL_FRONT, GL_SPECULAR, black);
-  glPushMatrix();
-  glTranslated((view.left + view.right) / 2, (view.bottom + view.top) / 2, kWallZ);
-  glScaled((view.right - view.left) / 2, (view.top - view.bottom) / 2, 1);  // keeps the normal (0,0,1)
-  draw_mesh(square);
-  glPopMatrix();
-}
-
 void draw_light_marker(const glm::dvec3& position) {
-  constexpr double kPi = 3.14159265358979323846;
   glDisable(GL_LIGHTING);
   glColor3f(1, 1, 0.7f);
   glBegin(GL_TRIANGLE_FAN);
   glVertex3d(position.x, position.y, position.z);
   for (int i = 0; i <= 16; ++i) {
-    glVertex3d(position.x + 0.04 * std::cos(i * kPi / 8), position.y + 0.04 * std::sin(i * kPi / 8), position.z);
+    glVertex3d(position.x + 0.04 * std::cos(i * std::numbers::pi / 8),
+               position.y + 0.04 * std::sin(i * std::numbers::pi / 8), position.z);
   }
   glEnd();
 }
@@ -139,10 +114,21 @@ void LitScene::end() {
 }
 
 void LitScene::draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
-  cglab::draw_sphere(unit_sphere, centre, radius);
+  draw_scaled_sphere(unit_sphere, centre, radius);
   SphereProbe probe{centre, radius, lighting::read_lighting_state()};
   probe.state.specular_term = shading.term();
   spheres_.push_back(probe);
+}
+
+void LitScene::draw_wall(int cells, const GLfloat (&colour)[4]) {
+  const GLfloat black[4] = {0, 0, 0, 1};
+  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colour);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+  glPushMatrix();
+  glTranslated((view_.left + view_.right) / 2, (view_.bottom + view_.top) / 2, kWallZ);
+  glScaled((view_.right - view_.left) / 2, (view_.top - view_.bottom) / 2, 1);  // keeps the normal (0,0,1)
+  draw_mesh(meshes.square(cells));
+  glPopMatrix();
 }
 
 Metrics LitScene::reference_metrics(const Frame& frame) const {
@@ -150,21 +136,6 @@ Metrics LitScene::reference_metrics(const Frame& frame) const {
   return {{"reference_max_error_lsb", e.max_lsb},
           {"reference_rms_error_lsb", e.rms_lsb},
           {"reference_pixels", double(e.pixels)}};
-}
-
-void bench_tessellation(BenchRunner& runner) {
-  const auto render = [&](const char* shading, const char* reflection, const char* slices) {
-    return runner.measure({{"shading", shading}, {"reflection", reflection}, {"slices", slices}});
-  };
-  const BenchSample finest_blinn = render("per_pixel", "blinn", "256");
-  const BenchSample finest_phong = render("per_pixel", "phong", "256");
-  for (const char* slices : {"8", "16", "32", "64", "128"}) {
-    const BenchSample per_pixel = render("per_pixel", "blinn", slices);
-    // Against per-pixel lighting of the same mesh: the same silhouette, only Gouraud's error.
-    runner.row("gouraud_vs_per_pixel_same_slices", slices, render("gouraud", "blinn", slices), per_pixel.image);
-    runner.row("per_pixel_blinn_slices", slices, per_pixel, finest_blinn.image);
-    runner.row("per_pixel_phong_slices", slices, render("per_pixel", "phong", slices), finest_phong.image);
-  }
 }
 
 }  // namespace cglab

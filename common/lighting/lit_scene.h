@@ -1,8 +1,9 @@
-// What the chapter 7 lighting demos share: the parameters, the view, the shading switch
-// (fixed-function Gouraud or the per-pixel Phong shader, both reading the same glLight/glMaterial
-// state), the specular term, the tessellation knob and its --bench sweep, spheres drawn with
-// GL_RESCALE_NORMAL, the matte back wall, and the --json metrics that compare the frame's spheres
-// with the CPU reference. The lights and materials of each lesson stay in the demo's draw().
+// What a chapter 7 lighting frame needs besides its lesson: the parameters, the view, the shading
+// switch (fixed-function Gouraud or the per-pixel Phong shader, both reading the same
+// glLight/glMaterial state), the tessellation knob, spheres drawn with GL_RESCALE_NORMAL, the matte
+// back wall, the light marker, and the --json metrics that compare the frame's spheres with the CPU
+// reference. The lights and materials of each lesson stay in the demo's draw(); LitDemo
+// (lit_demo.h) is the base the demos derive from.
 #pragma once
 #include <memory>
 #include <vector>
@@ -21,12 +22,6 @@ ParamSpec slices_param(int default_value);
 // per_pixel only), and slices.
 std::vector<ParamSpec> with_lit_scene_params(std::vector<ParamSpec> own, const std::string& default_shading,
                                              int default_slices);
-
-lighting::SpecularTerm specular_term(const ParamValues& params);
-// reflection=phong needs shading=per_pixel: fixed-function GL has only Blinn's term.
-void validate_shading(const ParamValues& params);
-// A depth buffer for the spheres, and GLSL (GL 2.0) for the per-pixel shader.
-FramebufferNeeds lit_scene_needs(const ParamValues& params);
 
 class Shading {
  public:
@@ -59,10 +54,6 @@ class MeshCache {
 // Where the demos place things in eye coordinates: the spheres' centres and the back wall.
 constexpr double kSphereZ = -5, kWallZ = -6;
 
-// A sphere at `centre` (eye coordinates, the modelview at identity) with `radius`. glScale shrinks
-// the normals by the radius; GL_RESCALE_NORMAL makes them unit again for fixed-function lighting.
-void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius);
-
 // What a lighting demo's frame needs besides its lesson: the view, the shading switch, the meshes,
 // and the spheres drawn, which the --json metrics compare with the CPU reference.
 class LitScene {
@@ -72,8 +63,14 @@ class LitScene {
   void begin(const Frame& frame);
   void end();  // lighting and the depth test off
 
-  // draw_sphere, remembered with the GL lighting state now and shading.term() for the metrics.
+  // A sphere at `centre` (eye coordinates, the modelview at identity) with `radius`, remembered
+  // with the GL lighting state now and shading.term() for the metrics. glScale shrinks the normals
+  // by the radius; GL_RESCALE_NORMAL makes them unit again for fixed-function lighting.
   void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius);
+
+  // The back wall: the view's rectangle at kWallZ, facing the eye, `cells` x `cells` quads; matte
+  // (`colour` for GL_AMBIENT_AND_DIFFUSE, black GL_SPECULAR) so only the light's diffuse term shows.
+  void draw_wall(int cells, const GLfloat (&colour)[4]);
 
   // reference_max_error_lsb and reference_rms_error_lsb of the spheres drawn (inner 90%).
   Metrics reference_metrics(const Frame& frame) const;
@@ -90,16 +87,7 @@ class LitScene {
   std::vector<SphereProbe> spheres_;
 };
 
-// The back wall: the view's rectangle at kWallZ, facing the eye, from a square_mesh; matte
-// (`colour` for GL_AMBIENT_AND_DIFFUSE, black GL_SPECULAR) so only the light's diffuse term shows.
-void draw_wall(const Mesh& square, const OrthoView& view, const GLfloat (&colour)[4]);
-
 // A small unlit disc where a positional light is: the light itself is invisible.
 void draw_light_marker(const glm::dvec3& position);
-
-// --bench over slices 8..128: Gouraud against per-pixel shading of the same mesh (the same
-// silhouette: the error is Gouraud's alone), and per-pixel shading with Blinn's and with Phong's
-// term against its render at 256 slices (the silhouette's facets included).
-void bench_tessellation(BenchRunner& runner);
 
 }  // namespace cglab
