@@ -1,6 +1,5 @@
 #include "geometry/mesh.h"
 
-#include <array>
 #include <cmath>
 
 namespace cglab {
@@ -61,7 +60,11 @@ void draw_mesh(const Mesh& mesh) {
     glEnableClientState(GL_COLOR_ARRAY);
     glColorPointer(4, GL_FLOAT, 0, mesh.colours.data());
   }
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh.positions.size() / 3));
+  if (mesh.indices.empty()) {
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh.positions.size() / 3));
+  } else {
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
+  }
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);

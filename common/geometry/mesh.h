@@ -1,18 +1,32 @@
-// Geometry with vertex normals for the lighting demos: a tessellated unit sphere (optionally cut
-// open) and a tessellated square. The tessellation is the demos' quality knob: fixed-function GL
-// lights per vertex (Gouraud), so a coarse mesh shows its facets in the highlights.
+// Geometry with vertex normals for the lighting and shading demos: a tessellated unit sphere
+// (optionally cut open) and a tessellated square, and the indexed triangle meshes of surface.h
+// turned into vertex arrays by normals.h. The tessellation is the demos' quality knob:
+// fixed-function GL lights per vertex (Gouraud), so a coarse mesh shows its facets in the highlights.
 #pragma once
+#include <array>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "backends/gl.h"
 
 namespace cglab {
 
-// Triangles (GL_TRIANGLES), counter-clockwise seen from the side the normals point to.
+// Vertex arrays, counter-clockwise seen from the side the normals point to: GL_TRIANGLES over the
+// arrays in order, or over `indices` where there are any.
 struct Mesh {
   std::vector<GLfloat> positions;  // x y z per vertex
   std::vector<GLfloat> normals;    // unit, x y z per vertex
   std::vector<GLfloat> colours;    // r g b a per vertex (the glColor GL_COLOR_MATERIAL reads), or none
+  std::vector<GLuint> indices;     // three per triangle, or none
+
+  size_t triangles() const { return (indices.empty() ? positions.size() / 3 : indices.size()) / 3; }
+};
+
+// Triangles over shared vertices (the polygon mesh of lecture 7.4: a vertex belongs to every face
+// around it), counter-clockwise seen from outside. Normals are computed from it (normals.h).
+struct IndexedMesh {
+  std::vector<glm::dvec3> positions;
+  std::vector<std::array<int, 3>> triangles;  // indices into positions
 };
 
 // A grid's cells as two triangles each, row by row: calls corner(i, j) for the six corners of
