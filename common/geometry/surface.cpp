@@ -161,11 +161,11 @@ class Saddle final : public Surface {
   std::optional<SurfaceHit> intersect(const Ray& ray) const override {
     const glm::dvec3& o = ray.origin;
     const glm::dvec3& d = ray.direction;
-    const auto t = first_root(
-        (d.x * d.x - d.y * d.y) / 2, o.x * d.x - o.y * d.y - d.z, (o.x * o.x - o.y * o.y) / 2 - o.z, [&](double t) {
-          const glm::dvec3 p = o + t * d;
-          return std::abs(p.x) <= 1 && std::abs(p.y) <= 1;
-        });
+    const auto t = first_root((d.x * d.x - d.y * d.y) / 2, o.x * d.x - o.y * d.y - d.z,
+                              (o.x * o.x - o.y * o.y) / 2 - o.z, [&](double t) {
+                                const glm::dvec3 p = o + t * d;
+                                return std::abs(p.x) <= 1 && std::abs(p.y) <= 1;
+                              });
     if (!t) return std::nullopt;
     const glm::dvec3 p = o + *t * d;
     return SurfaceHit{*t, p, normal_at(p)};

@@ -36,7 +36,7 @@ EdgeCount count_edges(const IndexedMesh& mesh) {
 TEST(Surfaces, AreWeldedOrientedAndOfTheirTopology) {
   struct Expected {
     std::string name;
-    int euler;                  // V - E + F
+    int euler;  // V - E + F
     int border_per_tessellation;
   };
   for (const Expected& e : {Expected{"sphere", 2, 0}, {"torus", 0, 0}, {"cube", 2, 0}, {"saddle", 1, 4}}) {
@@ -69,7 +69,8 @@ TEST(Surfaces, FaceNormalsPointOutwards) {
       const auto& t = mesh.triangles[f];
       ASSERT_NE(faces[f], glm::dvec3(0)) << name << ": a face without area";
       // The exact normal near the centroid (on a cube's edge a vertex's would name another face).
-      const glm::dvec3 exact = surface->normal_at((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
+      const glm::dvec3 exact =
+          surface->normal_at((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
       EXPECT_GT(glm::dot(faces[f], exact), 0) << name << " face " << f;
     }
   }
