@@ -28,7 +28,8 @@ ReferenceError sphere_reference_error(const Image& frame, const OrthoView& view,
         const glm::dvec4 expected = lighting::evaluate(sphere.state, point);
         const std::uint8_t* got = frame.pixel(px, py);
         for (int c = 0; c < 3; ++c) {
-          const double difference = std::abs(got[c] - expected[c] * 255);
+          // Against the 8-bit value a perfect renderer writes: whole LSB, as the GL tests count them.
+          const double difference = std::abs(int(got[c]) - int(std::lround(expected[c] * 255)));
           error.max_lsb = std::max(error.max_lsb, difference);
           sum_squares += difference * difference;
         }

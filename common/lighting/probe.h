@@ -22,8 +22,10 @@ struct SphereProbe {
   lighting::LightingState state;
 };
 
+// Differences are whole 1/255 steps (LSB) against the reference rounded to 8 bits, the value a
+// perfect renderer writes.
 struct ReferenceError {
-  double max_lsb = 0;  // largest channel difference, in 1/255 steps
+  double max_lsb = 0;  // largest channel difference
   double rms_lsb = 0;
   long pixels = 0;  // pixels compared
 };
