@@ -1,5 +1,6 @@
 # Tests mirror the code: one folder per layer they check, one executable per folder.
 #   core/ reference/ geometry/   the CPU side alone            (label unit)
+#   app/               the base's own pieces without GL         (label unit)
 #   gl/                GL behaviour against the CPU models      (label gl)
 #   demos/             one file per demo, driving its own code  (label demos)
 #   cli/               the demos run as a user runs them        (label cli)
@@ -23,6 +24,7 @@ function(cglab_test_folder folder label)
 endfunction()
 
 cglab_test_folder(core unit)
+cglab_test_folder(app unit)
 cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(gl gl)

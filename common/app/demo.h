@@ -47,9 +47,12 @@ class BenchRunner {
   virtual BenchSample measure(const Settings& settings, const FramebufferNeeds* needs = nullptr) = 0;
   // Whether this run's backend can create `needs` (OSMesa has no samples, EGL no accumulation).
   virtual bool backend_offers(const FramebufferNeeds& needs) = 0;
-  // One CSV row: the knob, its value, ms per frame, and the error against the reference frame.
-  virtual void row(const std::string& knob, const std::string& value, const BenchSample& sample,
-                   const Image& reference) = 0;
+  // One CSV row: the knob, its value, ms per frame, the error against the reference frame, then
+  // `extra` named columns (e.g. a measured and a predicted quantity). The first row of a sweep
+  // names the extra columns in the header; every later row must bring the same names in the
+  // same order (else InternalError: a programming error of the demo).
+  virtual void row(const std::string& knob, const std::string& value, const BenchSample& sample, const Image& reference,
+                   const Metrics& extra = {}) = 0;
 };
 
 // An action of the demo's own besides rendering, offered as a command-line option, e.g.

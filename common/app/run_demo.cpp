@@ -12,6 +12,7 @@
 #include <optional>
 #include <regex>
 
+#include "app/bench_runner.h"
 #include "app/demo.h"
 #include "app/frame_runner.h"
 #include "backends/backend.h"
@@ -282,9 +283,7 @@ class Program {
 
   class Bench final : public BenchRunner {
    public:
-    explicit Bench(Program& program) : program_(program) {
-      std::cout << "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb\n";
-    }
+    explicit Bench(Program& program) : program_(program) {}
     BenchSample measure(const Settings& settings, const FramebufferNeeds* needs) override {
       ParamValues params = program_.params_;
       apply(params, *program_.probe_, settings);
@@ -315,20 +314,21 @@ class Program {
         return false;
       }
     }
-    void row(const std::string& knob, const std::string& value, const BenchSample& sample,
-             const Image& reference) override {
-      const ImageError e = image_error(sample.image, reference);
-      std::cout << program_.backend_ << "," << knob << "," << value << "," << sample.ms_per_frame << "," << e.rms_lsb
-                << "," << e.max_lsb << "\n";
+    void row(const std::string& knob, const std::string& value, const BenchSample& sample, const Image& reference,
+             const Metrics& extra) override {
+      csv_.row(knob, value, sample.ms_per_frame, image_error(sample.image, reference), extra);
     }
+    void finish() { csv_.finish(); }
 
    private:
     Program& program_;
+    BenchCsv csv_{std::cout, program_.backend_};
   };
 
   int bench() {
     Bench runner(*this);
     probe_->bench(runner);
+    runner.finish();
     return 0;
   }
 
@@ -424,6 +424,9 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
   } catch (const UsageError& e) {
     std::cerr << name << ": usage: " << e.what() << "\n";
     return 2;
+  } catch (const InternalError& e) {
+    std::cerr << name << ": internal error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << name << ": error: " << e.what() << "\n";
     return 1;

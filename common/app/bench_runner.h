@@ -1,0 +1,31 @@
+// --bench: the BenchRunner a demo's bench() sweeps its quality knobs through, and the CSV it prints.
+#pragma once
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/demo.h"
+
+namespace cglab {
+
+// The CSV of a sweep: backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb, then the extra
+// named columns of the sweep's first row. One header line, printed with the first row.
+class BenchCsv {
+ public:
+  BenchCsv(std::ostream& out, std::string backend) : out_(out), backend_(std::move(backend)) {}
+  // Throws InternalError when `extra` names other columns than the first row did, or a name that
+  // is not a plain column name ([A-Za-z0-9_]+, none of the fixed ones).
+  void row(const std::string& knob, const std::string& value, double ms_per_frame, const ImageError& error,
+           const Metrics& extra);
+  void finish();  // a sweep without rows still prints its header
+
+ private:
+  void print_header(const std::vector<std::string>& extra_names);
+
+  std::ostream& out_;
+  std::string backend_;
+  std::optional<std::vector<std::string>> extra_names_;  // set by the first row
+};
+
+}  // namespace cglab

@@ -1,0 +1,58 @@
+// The --bench CSV: one header line with the fixed columns first, then the extra named columns the
+// sweep's first row brings; a later row with other names is a programming error of the demo.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "app/bench_runner.h"
+#include "core/errors.h"
+
+namespace cglab {
+namespace {
+
+TEST(BenchCsv, ExtraColumnsFollowTheFixedOnes) {
+  std::ostringstream out;
+  BenchCsv csv(out, "osmesa");
+  csv.row("near", "0.1", 1.5, ImageError{0.25, 3}, {{"measured", 0.002}, {"predicted", 0.003}});
+  csv.row("near", "0.01", 2, ImageError{0, 0}, {{"measured", 0.02}, {"predicted", 0.03}});
+  csv.finish();
+  EXPECT_EQ(out.str(),
+            "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb,measured,predicted\n"
+            "osmesa,near,0.1,1.5,0.25,3,0.002,0.003\n"
+            "osmesa,near,0.01,2,0,0,0.02,0.03\n");
+}
+
+TEST(BenchCsv, WithoutExtrasTheHeaderIsTheFixedOne) {
+  std::ostringstream out;
+  BenchCsv csv(out, "egl");
+  csv.row("variant", "current", 0.5, ImageError{0, 0}, {});
+  EXPECT_EQ(out.str(), "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb\negl,variant,current,0.5,0,0\n");
+}
+
+TEST(BenchCsv, ASweepWithoutRowsStillHasItsHeader) {
+  std::ostringstream out;
+  BenchCsv csv(out, "egl");
+  csv.finish();
+  EXPECT_EQ(out.str(), "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb\n");
+}
+
+TEST(BenchCsv, OtherNamesInALaterRowAreAnInternalError) {
+  std::ostringstream out;
+  BenchCsv csv(out, "osmesa");
+  csv.row("k", "1", 1, ImageError{}, {{"a", 1}});
+  EXPECT_THROW(csv.row("k", "2", 1, ImageError{}, {{"b", 1}}), InternalError);
+  EXPECT_THROW(csv.row("k", "3", 1, ImageError{}, {}), InternalError);
+  EXPECT_THROW(csv.row("k", "4", 1, ImageError{}, {{"a", 1}, {"b", 2}}), InternalError);
+}
+
+TEST(BenchCsv, ColumnNamesMustBePlain) {
+  for (const char* bad : {"a,b", "", "ms_per_frame", "two words", "quote\""}) {
+    std::ostringstream out;
+    BenchCsv csv(out, "osmesa");
+    EXPECT_THROW(csv.row("k", "1", 1, ImageError{}, {{bad, 1}}), InternalError) << bad;
+    EXPECT_EQ(out.str(), "") << bad;
+  }
+}
+
+}  // namespace
+}  // namespace cglab
