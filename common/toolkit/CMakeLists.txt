@@ -1,6 +1,6 @@
-# What a demo's draw() calls: projections, GL enums as parameter choices, buffer views, shaders,
-# read-back, text (FreeType and DejaVu Sans).
-add_library(cglab_toolkit STATIC view.cpp gl_enums.cpp shader.cpp text.cpp readback.cpp)
+# What a demo's draw() calls: projections, GL enums with their names, shapes, buffer read-back and
+# views, plots, shaders, text (FreeType and DejaVu Sans).
+add_library(cglab_toolkit STATIC view.cpp gl_enums.cpp shapes.cpp readback.cpp plot.cpp shader.cpp text.cpp)
 cglab_layer(cglab_toolkit)
 find_package(Freetype REQUIRED)
 target_link_libraries(cglab_toolkit PUBLIC cglab_backends PRIVATE Freetype::Freetype)

@@ -1,25 +1,98 @@
 #include "toolkit/readback.h"
 
 #include <algorithm>
-#include <vector>
 
 #include "backends/gl.h"
+#include "toolkit/saved_state.h"
 
 namespace cglab {
 
-Image read_frame(int width, int height) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgb.resize(static_cast<size_t>(width) * height * 3);
-  std::vector<std::uint8_t> bottom_up(image.rgb.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  const size_t row = static_cast<size_t>(width) * 3;
-  for (int y = 0; y < height; ++y) {
-    std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
+namespace {
+
+// The pixel-store parameters of tightly packed rows, restored when it goes out of scope.
+class TightPixelStore {
+ public:
+  TightPixelStore() {
+    glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+    for (GLenum alignment : {GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT}) glPixelStorei(alignment, 1);
+    for (GLenum zero : {GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_UNPACK_ROW_LENGTH,
+                        GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS}) {
+      glPixelStorei(zero, 0);
+    }
   }
-  return image;
+  ~TightPixelStore() { glPopClientAttrib(); }
+  TightPixelStore(const TightPixelStore&) = delete;
+  TightPixelStore& operator=(const TightPixelStore&) = delete;
+};
+
+// The rows of an 8-bit RGB frame in the other order (top first <-> bottom first).
+std::vector<std::uint8_t> flip_rows(const std::vector<std::uint8_t>& rgb, int width, int height) {
+  std::vector<std::uint8_t> flipped(rgb.size());
+  const size_t row = static_cast<size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) std::copy_n(&rgb[(height - 1 - y) * row], row, &flipped[y * row]);
+  return flipped;
+}
+
+template <typename T>
+BufferValues<T> read_buffer(int width, int height, GLenum format, GLenum type) {
+  BufferValues<T> out{width, height, std::vector<T>(static_cast<size_t>(width) * height)};
+  const TightPixelStore store;
+  glReadPixels(0, 0, width, height, format, type, out.values.data());
+  return out;
+}
+
+// glDrawPixels at the window origin with the per-fragment tests that would alter it switched off.
+void draw_pixels(int width, int height, GLenum format, GLenum type, const void* data) {
+  const SavedState saved(GL_ENABLE_BIT | GL_CURRENT_BIT | GL_PIXEL_MODE_BIT);
+  const TightPixelStore store;
+  for (GLenum cap : {GL_DEPTH_TEST, GL_STENCIL_TEST, GL_ALPHA_TEST, GL_SCISSOR_TEST, GL_BLEND, GL_TEXTURE_2D}) {
+    glDisable(cap);
+  }
+  glPixelZoom(1, 1);
+  glWindowPos2i(0, 0);
+  glDrawPixels(width, height, format, type, data);
+}
+
+}  // namespace
+
+Image read_frame(int width, int height) {
+  std::vector<std::uint8_t> bottom_up(static_cast<size_t>(width) * height * 3);
+  {
+    const TightPixelStore store;
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  }
+  return Image{width, height, flip_rows(bottom_up, width, height)};
+}
+
+BufferValues<std::uint8_t> read_stencil(int width, int height) {
+  return read_buffer<std::uint8_t>(width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE);
+}
+
+BufferValues<float> read_depth(int width, int height) {
+  return read_buffer<float>(width, height, GL_DEPTH_COMPONENT, GL_FLOAT);
+}
+
+int stencil_at(int x, int y) {
+  const TightPixelStore store;
+  GLubyte s = 0;
+  glReadPixels(x, y, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
+  return s;
+}
+
+double depth_at(int x, int y) {
+  const TightPixelStore store;
+  GLuint z = 0;
+  glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+  return double(z) / 4294967295.0;
+}
+
+void draw_frame(const Image& image) {
+  const std::vector<std::uint8_t> bottom_up = flip_rows(image.rgb, image.width, image.height);
+  draw_pixels(image.width, image.height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+}
+
+void draw_grey(const BufferValues<float>& grey) {
+  draw_pixels(grey.width, grey.height, GL_LUMINANCE, GL_FLOAT, grey.values.data());
 }
 
 }  // namespace cglab

@@ -9,9 +9,11 @@
 #pragma once
 #include <algorithm>
 #include <cstdlib>
-#include <vector>
 
 #include "backends/gl.h"
+#include "toolkit/readback.h"
+#include "toolkit/saved_state.h"
+#include "toolkit/shapes.h"
 
 namespace cglab::stencil {
 
@@ -28,41 +30,31 @@ inline Rgb ramp_colour(int value, int levels) {
   return {level, 0.0f, 0.0f};
 }
 
-// Replaces the colour buffer by the stencil values; leaves the stencil buffer as it was.
+// Replaces the colour buffer of the viewport by the stencil values; leaves the stencil buffer and
+// every other GL state as it was (the state it needs is set inside a SavedState bracket).
 inline void draw_stencil_values(int levels) {
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_ALPHA_TEST);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
+  const SavedState saved(GL_ENABLE_BIT | GL_CURRENT_BIT | GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_POLYGON_BIT);
+  for (GLenum cap : {GL_SCISSOR_TEST, GL_ALPHA_TEST, GL_DEPTH_TEST, GL_BLEND, GL_LIGHTING, GL_TEXTURE_2D, GL_CULL_FACE,
+                     GL_COLOR_LOGIC_OP}) {
+    glDisable(cap);
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_STENCIL_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   // One full-screen pass per value the buffer holds (not all 256): read back which values occur.
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
-  std::vector<GLubyte> stencil(size_t(viewport[2]) * viewport[3]);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(viewport[0], viewport[1], viewport[2], viewport[3], GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
   bool present[256] = {};
-  for (GLubyte s : stencil) present[s] = true;
+  for (std::uint8_t s : read_stencil(viewport[0] + viewport[2], viewport[1] + viewport[3]).values) present[s] = true;
   for (int v = 0; v <= 255; ++v) {
     if (!present[v]) continue;
     glStencilFunc(GL_EQUAL, v, 0xFF);
     const Rgb c = ramp_colour(v, levels);
     glColor3f(c.r, c.g, c.b);
-    glRectf(-1, -1, 1, 1);
+    shapes::fill_viewport();
   }
-  glDisable(GL_STENCIL_TEST);
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
 }
 
 }  // namespace cglab::stencil

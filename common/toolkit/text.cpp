@@ -14,6 +14,7 @@
 
 #include "backends/gl.h"
 #include "core/errors.h"
+#include "toolkit/saved_state.h"
 
 namespace cglab::text {
 
@@ -167,8 +168,8 @@ void draw(std::string_view utf8, int x, int y, const Style& style) {
 
   GLint program = 0;
   if (GLAD_GL_VERSION_2_0) glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-  glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT | GL_CURRENT_BIT);
-  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  const SavedState saved(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT | GL_CURRENT_BIT,
+                         GL_CLIENT_PIXEL_STORE_BIT);
   if (program) glUseProgram(0);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_STENCIL_TEST);
@@ -185,8 +186,6 @@ void draw(std::string_view utf8, int x, int y, const Style& style) {
   glWindowPos2i(left - pad, y - down - pad);
   glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (program) glUseProgram(GLuint(program));
-  glPopClientAttrib();
-  glPopAttrib();
 }
 
 }  // namespace cglab::text

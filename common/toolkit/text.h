@@ -3,8 +3,8 @@
 // glWindowPos + glDrawPixels, blended over the frame. Positions are whole window pixels and nothing
 // is filtered, so a label has the same pixels on every rasteriser.
 //
-// Contract: draw() brackets the state it touches (glPushAttrib/glPushClientAttrib, the bound
-// program) and leaves the context as it found it; it ignores the matrices, the depth and stencil
+// Contract: draw() brackets the state it touches (SavedState: glPushAttrib/glPushClientAttrib; the
+// bound program) and leaves the context as it found it; it ignores the matrices, the depth and stencil
 // tests and lighting. The font is loaded once per process, from $CGLAB_FONT if set; a missing or
 // unreadable font is a RuntimeError naming the file.
 #pragma once

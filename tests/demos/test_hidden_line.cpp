@@ -10,6 +10,7 @@
 #include <map>
 
 #include "support/demo_harness.h"
+#include "toolkit/readback.h"
 #undef CGLAB_DEMO
 #define CGLAB_DEMO(DemoClass) using HiddenLineDemo = DemoClass;
 #include "hidden_line.cpp"
@@ -156,9 +157,7 @@ TEST(HiddenLine, DifferenceViewCountsTheLostPixels) {
 TEST(HiddenLine, StencilMethodLeavesTheStencilBufferClear) {
   DemoHarness h(std::make_unique<HiddenLineDemo>(), "stencil", {{"line_width", "3"}}, kSize, kSize);
   h.draw();
-  std::vector<GLubyte> stencil(size_t(kSize) * kSize, 0xff);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, kSize, kSize, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+  const std::vector<std::uint8_t> stencil = cglab::read_stencil(kSize, kSize).values;
   EXPECT_EQ(std::count(stencil.begin(), stencil.end(), 0), long(stencil.size()));
 }
 

@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "reference/depth_projection.h"
 #include "support/gl_test_context.h"
+#include "toolkit/readback.h"
 
 namespace {
 
@@ -45,12 +46,6 @@ void set_frustum(double n, double f) {
   glClear(GL_DEPTH_BUFFER_BIT);
 }
 
-double read_depth(int x, int y) {
-  GLuint z = 0;
-  glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
-  return double(z) / 4294967295.0;
-}
-
 // One step of the buffer, plus the float rounding of the interpolated depth.
 double tolerance(int bits) { return 1.0 / (std::ldexp(1.0, bits) - 1) + std::ldexp(1.0, -23); }
 
@@ -82,7 +77,7 @@ TEST_P(DepthBufferBits, PlanesFacingTheEyeStoreTheFormulasWindowDepth) {
       const double expected = dp::window_depth(-distance[i], r.n, r.f);
       for (int x : {i * kBand + 1, i * kBand + kBand / 2}) {
         for (int y : {1, kSize / 2, kSize - 2}) {
-          EXPECT_NEAR(read_depth(x, y), expected, tolerance(bits))
+          EXPECT_NEAR(cglab::depth_at(x, y), expected, tolerance(bits))
               << "near " << r.n << ", far " << r.f << ", plane at " << distance[i] << ", pixel " << x << "," << y;
         }
       }
@@ -110,7 +105,8 @@ TEST_P(DepthBufferBits, TiltedFloorStoresTheWindowDepthOfEachPixelsRay) {
     const double z_e = n / y_near;
     if (-z_e >= 0.999 * f) continue;
     for (int x : {0, kSize / 2, kSize - 1}) {
-      EXPECT_NEAR(read_depth(x, y), dp::window_depth(z_e, n, f), tolerance(bits)) << "row " << y << ", column " << x;
+      EXPECT_NEAR(cglab::depth_at(x, y), dp::window_depth(z_e, n, f), tolerance(bits))
+          << "row " << y << ", column " << x;
     }
   }
 }
@@ -132,7 +128,7 @@ TEST_P(DepthBufferBits, EyeDistanceRecoversThePlaneDistanceWithinOneDepthStep) {
     glVertex3d(-kTop * d, kTop * d, -d);
     glEnd();
     const double spread = d * d * (f - n) / (f * n) * tolerance(bits);
-    EXPECT_NEAR(dp::eye_distance(read_depth(kSize / 2, kSize / 2), n, f), d, spread) << "distance " << d;
+    EXPECT_NEAR(dp::eye_distance(cglab::depth_at(kSize / 2, kSize / 2), n, f), d, spread) << "distance " << d;
   }
 }
 

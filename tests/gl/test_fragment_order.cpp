@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "support/gl_test_context.h"
+#include "toolkit/readback.h"
 
 namespace {
 
 constexpr int kWidth = 64, kHeight = 4, kHalf = kWidth / 2;
+constexpr double kDepthStep = 1.0 / 16777215;  // of the 24-bit depth buffer
 
 class FragmentOrder : public ::testing::Test {
  protected:
@@ -24,7 +26,6 @@ class FragmentOrder : public ::testing::Test {
     glOrtho(0, kWidth, 0, kHeight, -1, 1);  // looks down -z: a larger z is nearer
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glClearColor(0.2f, 0.4f, 0.6f, 1);
     glClearDepth(1);
     glClearStencil(0);
@@ -41,19 +42,11 @@ class FragmentOrder : public ::testing::Test {
     glEnd();
   }
 
-  static int stencil_at(int x) {
-    GLubyte s = 0;
-    glReadPixels(x, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
-    return s;
-  }
-  static float depth_at(int x) {
-    float d = 0;
-    glReadPixels(x, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
-    return d;
-  }
+  // Row 1 of column x (every row is alike).
+  static int stencil_at(int x) { return cglab::stencil_at(x, 1); }
+  static double depth_at(int x) { return cglab::depth_at(x, 1); }
   static std::vector<int> colour_at(int x) {
-    GLubyte c[3] = {0, 0, 0};
-    glReadPixels(x, 1, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, c);
+    const std::uint8_t* c = cglab::read_frame(kWidth, kHeight).pixel(x, kHeight - 2);
     return {c[0], c[1], c[2]};
   }
   static std::vector<int> bytes(float r, float g, float b) {
@@ -125,10 +118,10 @@ TEST_F(FragmentOrder, ScissorTestRejectsBeforeEveryOtherStage) {
   glDisable(GL_SCISSOR_TEST);
 
   EXPECT_EQ(stencil_at(kHalf / 2), 1);
-  EXPECT_FLOAT_EQ(depth_at(kHalf / 2), 0.5f);
+  EXPECT_NEAR(depth_at(kHalf / 2), 0.5, kDepthStep);
   expect_near(colour_at(kHalf / 2), bytes(1, 1, 1), "inside the box");
   EXPECT_EQ(stencil_at(kHalf + kHalf / 2), 0);
-  EXPECT_FLOAT_EQ(depth_at(kHalf + kHalf / 2), 1.0f);
+  EXPECT_NEAR(depth_at(kHalf + kHalf / 2), 1.0, kDepthStep);
   expect_near(colour_at(kHalf + kHalf / 2), bytes(0.2f, 0.4f, 0.6f), "outside the box: the clear colour");
 }
 
@@ -149,10 +142,10 @@ TEST_F(FragmentOrder, StencilFailingFragmentsNeverWriteDepth) {
   quad(0, kWidth, 0.0f);
 
   EXPECT_EQ(stencil_at(kHalf / 2), 2);
-  EXPECT_FLOAT_EQ(depth_at(kHalf / 2), 1.0f);
+  EXPECT_NEAR(depth_at(kHalf / 2), 1.0, kDepthStep);
   expect_near(colour_at(kHalf / 2), bytes(0.2f, 0.4f, 0.6f), "stencil failed");
   EXPECT_EQ(stencil_at(kHalf + kHalf / 2), 0);
-  EXPECT_FLOAT_EQ(depth_at(kHalf + kHalf / 2), 0.5f);
+  EXPECT_NEAR(depth_at(kHalf + kHalf / 2), 0.5, kDepthStep);
   expect_near(colour_at(kHalf + kHalf / 2), bytes(1, 1, 1), "stencil passed");
 }
 

@@ -17,6 +17,8 @@
 
 #include "reference/stencil_model.h"
 #include "support/gl_test_context.h"
+#include "toolkit/gl_enums.h"
+#include "toolkit/readback.h"
 
 namespace {
 
@@ -29,37 +31,11 @@ constexpr int kHeight = 2 * kBands;  // per band: a depth-passing and a depth-fa
 const GLenum kFuncs[] = {GL_NEVER, GL_LESS, GL_LEQUAL, GL_GREATER, GL_GEQUAL, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS};
 const GLenum kOps[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_INCR_WRAP, GL_DECR, GL_DECR_WRAP, GL_INVERT};
 
-std::string op_name(GLenum op) {
-  switch (op) {
-    case GL_KEEP: return "KEEP";
-    case GL_ZERO: return "ZERO";
-    case GL_REPLACE: return "REPLACE";
-    case GL_INCR: return "INCR";
-    case GL_INCR_WRAP: return "INCR_WRAP";
-    case GL_DECR: return "DECR";
-    case GL_DECR_WRAP: return "DECR_WRAP";
-    default: return "INVERT";
-  }
-}
-
-std::string func_name(GLenum func) {
-  switch (func) {
-    case GL_NEVER: return "NEVER";
-    case GL_LESS: return "LESS";
-    case GL_LEQUAL: return "LEQUAL";
-    case GL_GREATER: return "GREATER";
-    case GL_GEQUAL: return "GEQUAL";
-    case GL_EQUAL: return "EQUAL";
-    case GL_NOTEQUAL: return "NOTEQUAL";
-    default: return "ALWAYS";
-  }
-}
-
 std::string describe(const st::State& s) {
   std::ostringstream out;
-  out << "glStencilFunc(" << func_name(s.func) << ", " << s.ref << ", 0x" << std::hex << int(s.value_mask)
-      << ") glStencilMask(0x" << int(s.write_mask) << std::dec << ") glStencilOp(" << op_name(s.sfail) << ", "
-      << op_name(s.dpfail) << ", " << op_name(s.dppass) << ")";
+  out << "glStencilFunc(" << cglab::gl_name(int(s.func)) << ", " << s.ref << ", 0x" << std::hex << int(s.value_mask)
+      << ") glStencilMask(0x" << int(s.write_mask) << std::dec << ") glStencilOp(" << cglab::gl_name(int(s.sfail))
+      << ", " << cglab::gl_name(int(s.dpfail)) << ", " << cglab::gl_name(int(s.dppass)) << ")";
   return out.str();
 }
 
@@ -71,8 +47,7 @@ class StencilOps : public ::testing::Test {
     glOrtho(0, kWidth, 0, kHeight, -1, 1);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // fill_columns draws tightly packed rows
     // Depth 1 in the even rows, 0 in the odd rows.
     glClearDepth(1);
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -99,11 +74,7 @@ class StencilOps : public ::testing::Test {
     return start;
   }
 
-  static std::vector<std::uint8_t> read_stencil() {
-    std::vector<std::uint8_t> got(size_t(kWidth) * kHeight);
-    glReadPixels(0, 0, kWidth, kHeight, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, got.data());
-    return got;
-  }
+  static std::vector<std::uint8_t> read_stencil() { return cglab::read_stencil(kWidth, kHeight).values; }
 
   // One quad over band `band` with `s`, depth-tested at 0.5 against the rows' depths.
   static void draw_band(int band, const st::State& s) {
@@ -223,7 +194,7 @@ TEST_F(StencilOps, IncrAndDecrSaturateWhileTheWrapOpsWrap) {
         glDisable(GL_STENCIL_TEST);
         expected = st::after_fragment(s, expected, true);
         for (std::uint8_t v : read_stencil()) {
-          ASSERT_EQ(int(v), int(expected)) << op_name(op) << " from " << start << ", layer " << layer;
+          ASSERT_EQ(int(v), int(expected)) << cglab::gl_name(int(op)) << " from " << start << ", layer " << layer;
         }
       }
     }
@@ -257,7 +228,7 @@ TEST_F(StencilOps, ReplacePassSetsTheStartForIncrementsAcrossTheWrap) {
       s.dppass = op;
       const std::uint8_t expected = st::after_fragment(s, st::after_fragment(s, std::uint8_t(start), true), true);
       for (std::uint8_t v : read_stencil()) {
-        ASSERT_EQ(int(v), int(expected)) << op_name(op) << " twice from " << start;
+        ASSERT_EQ(int(v), int(expected)) << cglab::gl_name(int(op)) << " twice from " << start;
       }
     }
   }
