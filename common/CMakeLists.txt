@@ -7,6 +7,7 @@
 #   geometry   meshes with normals
 #   app        what a demo declares (demo.h), the CLI and the frame path
 #   lighting   the chapter 7 lighting kit: lit scene, probes against the reference, Phong shader
+#   accum      glAccum on every backend (native or emulated), jitter tables, the jittered frustum
 #   compare    golden comparison with OpenImageIO, a module loaded only by --compare
 # The process runner the suite and the tests start demos with is in tools/.
 function(cglab_layer name)
@@ -20,4 +21,5 @@ add_subdirectory(toolkit)
 add_subdirectory(geometry)
 add_subdirectory(app)
 add_subdirectory(lighting)
+add_subdirectory(accum)
 add_subdirectory(compare)

@@ -1,5 +1,5 @@
 # Tests mirror the code: one folder per layer they check, one executable per folder.
-#   core/ reference/ geometry/   the CPU side alone            (label unit)
+#   core/ reference/ geometry/ accum/   the CPU side alone     (label unit)
 #   app/               the base's own pieces without GL         (label unit)
 #   gl/                GL behaviour against the CPU models      (label gl)
 #   demos/             one file per demo, driving its own code  (label demos)
@@ -13,7 +13,8 @@ add_library(cglab_test_support STATIC support/gl_test_context.cpp)
 target_include_directories(cglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/demos)
 # The source tree, for tests that read shaders/ and golden/ themselves.
 target_compile_definitions(cglab_test_support PUBLIC CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_lighting GTest::gtest_main)
+target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_lighting cglab_accum
+                      GTest::gtest_main)
 
 # cglab_test_folder(FOLDER LABEL [TIMEOUT]): tests/FOLDER/test_*.cpp as one executable.
 function(cglab_test_folder folder label)
@@ -27,6 +28,7 @@ cglab_test_folder(core unit)
 cglab_test_folder(app unit)
 cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
+cglab_test_folder(accum unit)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 

@@ -1,6 +1,7 @@
 // EGL backend on Mesa's surfaceless platform: no display server, a pbuffer surface whose config
 // has exactly the depth, stencil and sample counts the scene asks for (or the smallest superset).
-// libEGL is loaded at run time. EGL configs never have an accumulation buffer.
+// libEGL is loaded at run time. EGL configs never have an accumulation buffer (accum_if_offered
+// gets none).
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <dlfcn.h>

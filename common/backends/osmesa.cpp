@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "backends/backend.h"
@@ -50,12 +51,15 @@ class OSMesaBackend final : public Backend {
     if (request.needs.samples > 0) {
       throw RuntimeError("osmesa backend: OSMesa has no multisample framebuffer; use --backend egl");
     }
+    // OSMesa always has a 16-bit accumulation buffer to offer.
+    const int accum_bits =
+        request.needs.accum_if_offered ? std::max(request.needs.accum_bits, 16) : request.needs.accum_bits;
     // Name/value pairs, one per line.
     // clang-format off
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                            OSMESA_DEPTH_BITS, request.needs.depth_bits,
                            OSMESA_STENCIL_BITS, request.needs.stencil_bits,
-                           OSMESA_ACCUM_BITS, request.needs.accum_bits,
+                           OSMESA_ACCUM_BITS, accum_bits,
                            OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                            0};
     // clang-format on

@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -122,10 +123,13 @@ class GlfwBackend final : public WindowBackend {
     glfwWindowHint(GLFW_ALPHA_BITS, 8);
     glfwWindowHint(GLFW_DEPTH_BITS, request.needs.depth_bits);
     glfwWindowHint(GLFW_STENCIL_BITS, request.needs.stencil_bits);
-    glfwWindowHint(GLFW_ACCUM_RED_BITS, request.needs.accum_bits);
-    glfwWindowHint(GLFW_ACCUM_GREEN_BITS, request.needs.accum_bits);
-    glfwWindowHint(GLFW_ACCUM_BLUE_BITS, request.needs.accum_bits);
-    glfwWindowHint(GLFW_ACCUM_ALPHA_BITS, request.needs.accum_bits);
+    // A soft constraint for GLX: the closest visual may lack it, which load_gl then reports.
+    const int accum_bits =
+        request.needs.accum_if_offered ? std::max(request.needs.accum_bits, 16) : request.needs.accum_bits;
+    glfwWindowHint(GLFW_ACCUM_RED_BITS, accum_bits);
+    glfwWindowHint(GLFW_ACCUM_GREEN_BITS, accum_bits);
+    glfwWindowHint(GLFW_ACCUM_BLUE_BITS, accum_bits);
+    glfwWindowHint(GLFW_ACCUM_ALPHA_BITS, accum_bits);
     glfwWindowHint(GLFW_SAMPLES, request.needs.samples);
     glfwWindowHint(GLFW_DOUBLEBUFFER, request.needs.single_buffered ? GLFW_FALSE : GLFW_TRUE);
     glfwWindowHint(GLFW_STEREO, request.needs.stereo_if_offered ? GLFW_TRUE : GLFW_FALSE);

@@ -8,6 +8,7 @@ struct FramebufferNeeds {
   int depth_bits = 0;              // 0: no depth buffer
   int stencil_bits = 0;            // 0: no stencil buffer
   int accum_bits = 0;              // bits per channel of the accumulation buffer; 0: none
+  bool accum_if_offered = false;   // a 16-bit accumulation buffer where the backend has one (not EGL)
   int samples = 0;                 // multisample count; 0: single-sampled
   bool glsl = false;               // the scene compiles shaders (needs GL 2.0)
   bool single_buffered = false;    // window: draw straight into the front buffer
@@ -15,8 +16,8 @@ struct FramebufferNeeds {
 
   bool operator==(const FramebufferNeeds& o) const {
     return depth_bits == o.depth_bits && stencil_bits == o.stencil_bits && accum_bits == o.accum_bits &&
-           samples == o.samples && glsl == o.glsl && single_buffered == o.single_buffered &&
-           stereo_if_offered == o.stereo_if_offered;
+           accum_if_offered == o.accum_if_offered && samples == o.samples && glsl == o.glsl &&
+           single_buffered == o.single_buffered && stereo_if_offered == o.stereo_if_offered;
   }
   bool operator!=(const FramebufferNeeds& o) const { return !(*this == o); }
 };
