@@ -102,14 +102,8 @@ class Materials final : public cglab::LitDemo {
     glMaterialfv(GL_BACK, GL_SPECULAR, dim);
     glMaterialf(GL_BACK, GL_SHININESS, 10);
     scene_.shading.begin(p);
-    glPushMatrix();
-    glTranslated(0, -0.1, cglab::kSphereZ);
-    glRotated(p.num("tilt"), 1, 0, 0);  // the opening (around +y) turns towards the eye
-    glScaled(0.75, 0.75, 0.75);
-    glEnable(GL_RESCALE_NORMAL);
-    cglab::draw_mesh(scene_.meshes.sphere(p.integer("slices"), p.num("opening")));
-    glDisable(GL_RESCALE_NORMAL);
-    glPopMatrix();
+    // The opening (around +y) turns towards the eye.
+    scene_.draw_open_sphere(p.integer("slices"), p.num("opening"), p.num("tilt"), {0, -0.1, cglab::kSphereZ}, 0.75);
     scene_.shading.end();
   }
 

@@ -22,6 +22,9 @@ class LitDemo : public Demo {
   // Phong's term against its render at 256 slices (the silhouette's facets included).
   void bench(BenchRunner& runner) override;
 
+  // The last frame's scene (the spheres as drawn, with their GL state): what tests inspect.
+  const LitScene& scene() const { return scene_; }
+
  protected:
   LitScene scene_;
 };

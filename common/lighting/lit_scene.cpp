@@ -115,7 +115,25 @@ void LitScene::end() {
 
 void LitScene::draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius) {
   draw_scaled_sphere(unit_sphere, centre, radius);
-  SphereProbe probe{centre, radius, lighting::read_lighting_state()};
+  remember(centre, radius, 0, {0, 1, 0});
+}
+
+void LitScene::draw_open_sphere(int slices, double open_degrees, double tilt_degrees, const glm::dvec3& centre,
+                                double radius) {
+  glPushMatrix();
+  glTranslated(centre.x, centre.y, centre.z);
+  glRotated(tilt_degrees, 1, 0, 0);
+  glScaled(radius, radius, radius);
+  glEnable(GL_RESCALE_NORMAL);
+  draw_mesh(meshes.sphere(slices, open_degrees));
+  glDisable(GL_RESCALE_NORMAL);
+  glPopMatrix();
+  const double tilt = tilt_degrees * std::numbers::pi / 180;
+  remember(centre, radius, open_degrees, {0, std::cos(tilt), std::sin(tilt)});
+}
+
+void LitScene::remember(const glm::dvec3& centre, double radius, double open_degrees, const glm::dvec3& pole) {
+  SphereProbe probe{centre, radius, lighting::read_lighting_state(), open_degrees, pole};
   probe.state.specular_term = shading.term();
   spheres_.push_back(probe);
 }
@@ -135,7 +153,8 @@ Metrics LitScene::reference_metrics(const Frame& frame) const {
   const ReferenceError e = sphere_reference_error(read_frame(frame.width, frame.height), view_, spheres_, 0.9);
   return {{"reference_max_error_lsb", e.max_lsb},
           {"reference_rms_error_lsb", e.rms_lsb},
-          {"reference_pixels", double(e.pixels)}};
+          {"reference_pixels", double(e.pixels)},
+          {"saturated_pixels", double(e.saturated_pixels)}};
 }
 
 }  // namespace cglab

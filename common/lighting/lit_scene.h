@@ -67,12 +67,18 @@ class LitScene {
   // with the GL lighting state now and shading.term() for the metrics. glScale shrinks the normals
   // by the radius; GL_RESCALE_NORMAL makes them unit again for fixed-function lighting.
   void draw_sphere(const Mesh& unit_sphere, const glm::dvec3& centre, double radius);
+  // The same, cut open (MeshCache::sphere with `open_degrees`: no cap within that angle of the +y
+  // pole) and turned by `tilt_degrees` about the x axis (positive: the opening towards the eye).
+  // Through the opening the inside shows its back faces; the metrics check them too.
+  void draw_open_sphere(int slices, double open_degrees, double tilt_degrees, const glm::dvec3& centre, double radius);
 
   // The back wall: the view's rectangle at kWallZ, facing the eye, `cells` x `cells` quads; matte
   // (`colour` for GL_AMBIENT_AND_DIFFUSE, black GL_SPECULAR) so only the light's diffuse term shows.
   void draw_wall(int cells, const GLfloat (&colour)[4]);
 
-  // reference_max_error_lsb and reference_rms_error_lsb of the spheres drawn (inner 90%).
+  // Of the spheres drawn (inner 90%): reference_max_error_lsb, reference_rms_error_lsb and
+  // reference_pixels (probe.h), and saturated_pixels, those with a channel at 255 (clipped to
+  // white or to a full primary).
   Metrics reference_metrics(const Frame& frame) const;
 
   const OrthoView& view() const { return view_; }
@@ -83,6 +89,8 @@ class LitScene {
   MeshCache meshes;
 
  private:
+  void remember(const glm::dvec3& centre, double radius, double open_degrees, const glm::dvec3& pole);
+
   OrthoView view_{-1, 1, -1, 1};
   std::vector<SphereProbe> spheres_;
 };

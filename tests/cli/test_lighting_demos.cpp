@@ -114,7 +114,9 @@ TEST(LightingDemos, PerPixelSpheresMatchTheReferenceWithin2LSB) {
       {"attenuation", "--variant lecture --set shading=per_pixel"},
       {"light_sources", "--variant spot_focused"},
       {"light_sources", "--variant headlight"},
-      {"materials", "--variant color_material --set shading=per_pixel"}};
+      {"materials", "--variant color_material --set shading=per_pixel"},
+      {"materials", "--variant two_side --set shading=per_pixel"},
+      {"materials", "--variant one_side --set shading=per_pixel"}};
   for (const auto& [demo, args] : runs) {
     const ProcessResult r = run(demo, "--headless --size 256x256 --json --set slices=256 " + args);
     ASSERT_EQ(r.exit_code, 0) << demo << " " << args << ": " << r.err;

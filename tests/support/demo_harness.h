@@ -54,6 +54,7 @@ class DemoHarness {
   }
 
   const ParamValues& params() const { return params_; }
+  const Demo& demo() const { return *demo_; }
   const FramebufferGot& framebuffer() const { return runner_->framebuffer(); }
 
  private:
