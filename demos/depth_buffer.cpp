@@ -1,7 +1,7 @@
 // depth_buffer — lecture 6 "Depth- bzw. Z-Buffer": the depth buffer holds, per pixel, the window
 // depth z_w of the nearest fragment. Under glFrustum(l, r, b, t, n, f)
 //
-//   z_w = (f+n)/(2(f-n)) + fn/((f-n) z_e) + 1/2        (common/depth_projection.h)
+//   z_w = (f+n)/(2(f-n)) + fn/((f-n) z_e) + 1/2        (reference/depth_precision.h)
 //
 // which is affine in 1/z_e: most of [0, 1] is spent close to the near plane. The demo draws a
 // scene, reads the depth buffer back with glReadPixels(GL_DEPTH_COMPONENT) and draws it as an
@@ -9,17 +9,18 @@
 // -z_e = fn / (f - z_w (f-n)) mapped from [n, f] to [0, 1]. Planes at equally spaced distances
 // show equal grey steps only in the linear view; in the raw view they crowd towards white.
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/demo.h"
 #include "core/errors.h"
-#include "reference/depth_projection.h"
+#include "reference/depth_precision.h"
+#include "toolkit/readback.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kPlaneHalfHeightNdc = 0.8f;  // the planes leave the background visible above and below
 
 struct Frustum {
@@ -28,7 +29,7 @@ struct Frustum {
 
 Frustum frustum_of(const cglab::ParamValues& p, float aspect) {
   const double near = p.num("near");
-  const double top = near * std::tan(p.num("fov_y") * kPi / 360);
+  const double top = near * std::tan(p.num("fov_y") * std::numbers::pi / 360);
   return {near, p.num("far"), top * aspect, top};
 }
 
@@ -42,8 +43,9 @@ void draw_planes(int count, const Frustum& fr) {
     const double scale_x = fr.right / fr.near * d, scale_y = fr.top / fr.near * d;  // NDC to eye at d
     const double left = -1 + 2.0 * i / count, right = -1 + 2.0 * (i + 1) / count;
     const float hue = float(i) / float(count);
-    glColor3f(0.5f + 0.5f * std::cos(2 * float(kPi) * hue), 0.5f + 0.5f * std::cos(2 * float(kPi) * (hue - 1.0f / 3)),
-              0.5f + 0.5f * std::cos(2 * float(kPi) * (hue - 2.0f / 3)));
+    glColor3f(0.5f + 0.5f * std::cos(2 * float(std::numbers::pi) * hue),
+              0.5f + 0.5f * std::cos(2 * float(std::numbers::pi) * (hue - 1.0f / 3)),
+              0.5f + 0.5f * std::cos(2 * float(std::numbers::pi) * (hue - 2.0f / 3)));
     glBegin(GL_QUADS);
     glVertex3d(left * scale_x, -kPlaneHalfHeightNdc * scale_y, -d);
     glVertex3d(right * scale_x, -kPlaneHalfHeightNdc * scale_y, -d);
@@ -151,19 +153,15 @@ class DepthBuffer final : public cglab::Demo {
     glDisable(GL_DEPTH_TEST);  // from here on the depth buffer keeps the scene's values
     if (p.text("view") == "color") return;
 
-    // The depth buffer back to the CPU: one float z_w in [0, 1] per pixel.
-    std::vector<float> depth(size_t(f.width) * f.height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, f.width, f.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    // The depth buffer back to the CPU: one float z_w in [0, 1] per pixel (glReadPixels) ...
+    cglab::BufferValues<float> depth = cglab::read_depth(f.width, f.height);
     if (p.text("view") == "linear") {
-      for (float& z : depth) {
+      for (float& z : depth.values) {
         z = float((cglab::depth::eye_distance(z, fr.near, fr.far) - fr.near) / (fr.far - fr.near));
       }
     }
-    // ... and back to GL as a grey image over the whole window.
-    glWindowPos2i(0, 0);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glDrawPixels(f.width, f.height, GL_LUMINANCE, GL_FLOAT, depth.data());
+    // ... and back to GL as a grey image over the whole window (glDrawPixels, GL_LUMINANCE).
+    cglab::draw_grey(depth);
   }
 
   // The depth buffer at the centre, and for the planes the largest difference between the depth
@@ -172,12 +170,7 @@ class DepthBuffer final : public cglab::Demo {
     const cglab::ParamValues& p = f.params;
     const Frustum fr = frustum_of(p, float(f.width) / float(f.height));
     const double steps = std::ldexp(1.0, f.framebuffer.depth_bits) - 1;
-    auto read_depth = [](int x, int y) {
-      GLuint z = 0;
-      glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
-      return double(z) / 4294967295.0;
-    };
-    const double centre = read_depth(f.width / 2, f.height / 2);
+    const double centre = cglab::depth_at(f.width / 2, f.height / 2);
     cglab::Metrics m = {{"depth_bits", f.framebuffer.depth_bits},
                         {"raw_depth_centre", centre},
                         {"eye_distance_centre", cglab::depth::eye_distance(centre, fr.near, fr.far)}};
@@ -187,7 +180,7 @@ class DepthBuffer final : public cglab::Demo {
       for (int i = 0; i < count; ++i) {
         const int x = int((i + 0.5) * f.width / count);
         const double expected = cglab::depth::window_depth(-plane_distance(i, count, fr), fr.near, fr.far);
-        worst = std::max(worst, std::abs(read_depth(x, f.height / 2) - expected) * steps);
+        worst = std::max(worst, std::abs(cglab::depth_at(x, f.height / 2) - expected) * steps);
       }
       m.emplace_back("plane_depth_formula_max_error_steps", worst);
     }

@@ -18,9 +18,9 @@
 // the front buffer when single-buffered and calls glfwSwapInterval(swap_interval)).
 #include <cmath>
 #include <cstdint>
-#include <vector>
 
 #include "app/demo.h"
+#include "toolkit/readback.h"
 
 namespace {
 
@@ -80,13 +80,11 @@ void mark_tear_line(float y) {
 }
 
 // The bar's centre in pixels on image row `row` (0 = top), or -1 when the row shows no bar.
-double bar_centre_on_row(int row, int width, int height) {
-  std::vector<std::uint8_t> rgb(size_t(width) * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, height - 1 - row, width, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+double bar_centre_on_row(const cglab::Image& image, int row) {
   double sum = 0, count = 0;
-  for (int x = 0; x < width; ++x) {
-    if (rgb[x * 3] > 200 && rgb[x * 3 + 1] > 200 && rgb[x * 3 + 2] > 150) {
+  for (int x = 0; x < image.width; ++x) {
+    const std::uint8_t* p = image.pixel(x, row);
+    if (p[0] > 200 && p[1] > 200 && p[2] > 150) {
       sum += x + 0.5;
       ++count;
     }
@@ -158,8 +156,9 @@ class DoubleBuffer final : public cglab::Demo {
 
   // The bar as the display shows it near the top and near the bottom, and the buffers really got.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    return {{"bar_centre_top_px", bar_centre_on_row(f.height / 10, f.width, f.height)},
-            {"bar_centre_bottom_px", bar_centre_on_row(f.height * 8 / 10, f.width, f.height)},
+    const cglab::Image frame = cglab::read_frame(f.width, f.height);
+    return {{"bar_centre_top_px", bar_centre_on_row(frame, f.height / 10)},
+            {"bar_centre_bottom_px", bar_centre_on_row(frame, f.height * 8 / 10)},
             {"double_buffered", f.framebuffer.double_buffered},
             {"swap_interval", swap_interval(f.params)}};
   }

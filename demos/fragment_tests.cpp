@@ -16,6 +16,8 @@
 // Dithering (on by default in GL) comes last; Mesa's 8-bit-per-channel buffers do not dither, so
 // here it changes no pixel.
 #include "app/demo.h"
+#include "toolkit/readback.h"
+#include "toolkit/shapes.h"
 #include "toolkit/stencil_view.h"
 #include "toolkit/view.h"
 
@@ -52,14 +54,7 @@ void draw_checkerboard(float aspect, float z) {
 }
 
 // The occluder, nearer than the probe.
-void draw_occluder() {
-  glBegin(GL_QUADS);
-  glVertex3f(kOccluderLeft, -0.8f, 0.5f);
-  glVertex3f(kOccluderRight, -0.8f, 0.5f);
-  glVertex3f(kOccluderRight, 0.8f, 0.5f);
-  glVertex3f(kOccluderLeft, 0.8f, 0.5f);
-  glEnd();
-}
+void draw_occluder() { cglab::shapes::rect(kOccluderLeft, -0.8f, kOccluderRight, 0.8f, 0.5f); }
 
 // Orange, alpha from 0 at the left end to 1 at the right end (interpolated per fragment).
 void draw_probe(float z) {
@@ -200,11 +195,8 @@ class FragmentTests final : public cglab::Demo {
 
   // How many pixels hold each count: 0 (no fragment reached the stencil test), 1, 2 (the stripe).
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    std::vector<GLubyte> stencil(size_t(f.width) * f.height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, f.width, f.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
     double count[3] = {0, 0, 0};
-    for (GLubyte s : stencil) count[s < 2 ? s : 2] += 1;
+    for (std::uint8_t s : cglab::read_stencil(f.width, f.height).values) count[s < 2 ? s : 2] += 1;
     return {
         {"pixels_with_stencil_0", count[0]}, {"pixels_with_stencil_1", count[1]}, {"pixels_with_stencil_2", count[2]}};
   }

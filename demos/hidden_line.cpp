@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "app/demo.h"
+#include "toolkit/readback.h"
 
 namespace {
 
@@ -124,13 +125,6 @@ void draw_cube(const cglab::ParamValues& p, const std::string& method, double as
   glLineWidth(1);
 }
 
-std::vector<std::uint8_t> read_bottom_up(int width, int height) {
-  std::vector<std::uint8_t> rgb(size_t(width) * height * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  return rgb;
-}
-
 bool lit(const std::uint8_t* rgb) { return rgb[0] > 127 || rgb[1] > 127 || rgb[2] > 127; }
 
 // The difference view's colours: both dark, both lit (grey), missing in the method (red), extra (yellow).
@@ -191,19 +185,18 @@ class HiddenLine final : public cglab::Demo {
       return;
     }
     draw_cube(p, "stencil", aspect);
-    const std::vector<std::uint8_t> stencil = read_bottom_up(f.width, f.height);
+    const cglab::Image stencil = cglab::read_frame(f.width, f.height);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     draw_cube(p, p.text("method"), aspect);
-    std::vector<std::uint8_t> picture = read_bottom_up(f.width, f.height);
-    for (size_t i = 0; i < picture.size(); i += 3)
-      std::copy_n(kAgreement[compare_pixel(&picture[i], &stencil[i])], 3, &picture[i]);
-    glWindowPos2i(0, 0);
-    glDrawPixels(f.width, f.height, GL_RGB, GL_UNSIGNED_BYTE, picture.data());
+    cglab::Image picture = cglab::read_frame(f.width, f.height);
+    for (size_t i = 0; i < picture.rgb.size(); i += 3)
+      std::copy_n(kAgreement[compare_pixel(&picture.rgb[i], &stencil.rgb[i])], 3, &picture.rgb[i]);
+    cglab::draw_frame(picture);
   }
 
   // Edge pixels of the picture; in the difference view the missing and extra ones.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    const std::vector<std::uint8_t> rgb = read_bottom_up(f.width, f.height);
+    const std::vector<std::uint8_t> rgb = cglab::read_frame(f.width, f.height).rgb;
     if (f.params.text("view") == "image") {
       double edge = 0;
       for (size_t i = 0; i < rgb.size(); i += 3) edge += lit(&rgb[i]);

@@ -6,36 +6,13 @@
 // glStencilFunc(func, ref, mask) and glStencilOp(sfail, dpfail, dppass). (The slide writes the
 // second argument as "dppass"; GL calls it dpfail: stencil test passed, depth test failed.)
 // With depth_test=on the triangle hides part of the disc, so dpfail has fragments to act on.
-#include <cmath>
-
 #include "app/demo.h"
 #include "toolkit/gl_enums.h"
+#include "toolkit/readback.h"
+#include "toolkit/shapes.h"
 #include "toolkit/view.h"
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-void draw_star(float radius) {
-  glBegin(GL_TRIANGLE_FAN);  // a star is convex as seen from its centre
-  glVertex2f(0, 0);
-  for (int i = 0; i <= 10; ++i) {
-    const double a = kPi / 2 + i * kPi / 5;
-    const float r = (i % 2 == 0) ? radius : radius * 0.42f;
-    glVertex2f(float(r * std::cos(a)), float(r * std::sin(a)));
-  }
-  glEnd();
-}
-
-void draw_disc(float cx, float cy, float r, float z) {
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex3f(cx, cy, z);
-  for (int i = 0; i <= 48; ++i) {
-    const double a = i * 2 * kPi / 48;
-    glVertex3f(float(cx + r * std::cos(a)), float(cy + r * std::sin(a)), z);
-  }
-  glEnd();
-}
 
 // The scene the mask is applied to. glOrtho looks down -z, so a larger z is nearer.
 void draw_scene(float aspect) {
@@ -56,16 +33,7 @@ void draw_scene(float aspect) {
   glVertex3f(-0.20f, 0.35f, 0.5f);
   glEnd();
   glColor3f(0.20f, 0.85f, 0.30f);  // disc, behind the triangle, drawn after it
-  draw_disc(0.25f, 0.10f, 0.55f, 0.0f);
-}
-
-void draw_fullscreen_quad(float aspect) {
-  glBegin(GL_QUADS);
-  glVertex2f(-aspect, -1);
-  glVertex2f(aspect, -1);
-  glVertex2f(aspect, 1);
-  glVertex2f(-aspect, 1);
-  glEnd();
+  cglab::shapes::disc({0.25f, 0.10f, 0.0f}, 0.55f, 48);
 }
 
 class StencilMask final : public cglab::Demo {
@@ -111,7 +79,7 @@ class StencilMask final : public cglab::Demo {
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glStencilFunc(GL_ALWAYS, 1, 0x1);
     glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
-    draw_star(float(p.num("star_radius")));
+    cglab::shapes::star(float(p.num("star_radius")));
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
     // Pass 2: the scene, drawn where glStencilFunc lets it through; glStencilOp updates the mask.
@@ -133,7 +101,7 @@ class StencilMask final : public cglab::Demo {
       glStencilFunc(GL_EQUAL, 1, 0x1);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       glColor3f(1, 1, 1);
-      draw_fullscreen_quad(aspect);
+      cglab::shapes::fill_viewport();
     }
     glDisable(GL_STENCIL_TEST);
     glStencilMask(~0u);
@@ -141,11 +109,9 @@ class StencilMask final : public cglab::Demo {
 
   // The share of pixels whose stencil bit 0 is set, read back from the real stencil buffer.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    std::vector<GLubyte> stencil(size_t(f.width) * f.height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, f.width, f.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+    const std::vector<std::uint8_t> stencil = cglab::read_stencil(f.width, f.height).values;
     size_t ones = 0;
-    for (GLubyte s : stencil) ones += s & 1;
+    for (std::uint8_t s : stencil) ones += s & 1;
     return {{"stencil_ones_fraction", double(ones) / double(stencil.size())}};
   }
 

@@ -12,27 +12,19 @@
 // in grey steps, 255, 254, ... (below 0, modulo 256) in red steps. The colour view shows which
 // fragments of the shapes passed.
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "app/demo.h"
 #include "toolkit/gl_enums.h"
+#include "toolkit/readback.h"
+#include "toolkit/shapes.h"
 #include "toolkit/stencil_view.h"
 #include "toolkit/view.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kBands = 8;
-
-void draw_disc(float cx, float cy, float r) {
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2f(cx, cy);
-  for (int i = 0; i <= 64; ++i) {
-    const double a = i * 2 * kPi / 64;
-    glVertex2f(float(cx + r * std::cos(a)), float(cy + r * std::sin(a)));
-  }
-  glEnd();
-}
 
 // A colour per shape, so the colour view tells the shapes apart.
 void shape_colour(int i) {
@@ -46,9 +38,9 @@ void shape_colour(int i) {
 void draw_flower(int count) {
   const float ring = count > 1 ? 0.3f : 0.0f;
   for (int i = 0; i < count; ++i) {
-    const double a = kPi / 2 + i * 2 * kPi / count;
+    const double a = std::numbers::pi / 2 + i * 2 * std::numbers::pi / count;
     shape_colour(i);
-    draw_disc(float(ring * std::cos(a)), float(ring * std::sin(a)), 0.55f);
+    cglab::shapes::disc({float(ring * std::cos(a)), float(ring * std::sin(a)), 0}, 0.55f, 64);
   }
 }
 
@@ -121,12 +113,7 @@ class StencilOps final : public cglab::Demo {
       glEnable(GL_DEPTH_TEST);
       glDepthFunc(GL_LESS);
       glColor3f(0.15f, 0.20f, 0.45f);
-      glBegin(GL_QUADS);
-      glVertex3f(-aspect, -1, 0.5f);
-      glVertex3f(aspect, -1, 0.5f);
-      glVertex3f(aspect, 0, 0.5f);
-      glVertex3f(-aspect, 0, 0.5f);
-      glEnd();
+      cglab::shapes::rect(-aspect, -1, aspect, 0, 0.5f);
     }
 
     // Pass 2: the lesson. Every fragment of every shape meets glStencilFunc, then glStencilOp.
@@ -148,11 +135,8 @@ class StencilOps final : public cglab::Demo {
 
   // Pixel counts per stencil value present, read back from the real stencil buffer.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    std::vector<GLubyte> stencil(size_t(f.width) * f.height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, f.width, f.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
     std::vector<double> count(256, 0);
-    for (GLubyte s : stencil) count[s] += 1;
+    for (std::uint8_t s : cglab::read_stencil(f.width, f.height).values) count[s] += 1;
     cglab::Metrics m;
     int distinct = 0;
     for (int v = 0; v < 256; ++v) {

@@ -14,15 +14,14 @@
 //
 // The scene: three cards at eye distances 3.5, 6 and 12, sized to look alike, over a floor grid.
 #include <cmath>
-#include <cstdint>
-#include <vector>
+#include <numbers>
 
 #include "app/demo.h"
+#include "toolkit/readback.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kFovY = 40 * kPi / 180;
+constexpr double kFovY = 40 * std::numbers::pi / 180;
 constexpr double kNear = 0.5, kFar = 60;
 constexpr double kCardDistance[3] = {3.5, 6, 12};
 constexpr double kCardScreenX[3] = {-0.6, 0, 0.6};  // card centres in normalised device x
@@ -88,28 +87,28 @@ double predicted_parallax_px(double z, double separation, double convergence, in
   return separation * (1 - convergence / z) / window_width * width;
 }
 
-// Card i's parallax as the anaglyph shows it: the centroid of its cyan (right-eye) picture minus
-// that of its red (left-eye) picture, over the rows and columns the card can cover.
-double measured_parallax_px(int i, int width, int height) {
-  std::vector<std::uint8_t> rgb(size_t(width) * height * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  const double centre_x = (kCardScreenX[i] + 1) / 2 * width, half_x = 0.3 / 2 * width;
-  const int y0 = int((kCardScreenY - kCardHalfSize + 1) / 2 * height) - 2;
-  const int y1 = int((kCardScreenY + kCardHalfSize + 1) / 2 * height) + 2;
-  double sum[2] = {0, 0}, count[2] = {0, 0};  // [0] red, [1] green
+// The centroid (x in pixels) of the pixels of `image` whose `channel` is lit, over the rows and
+// columns card i can cover.
+double channel_centroid(const cglab::Image& image, int i, int channel) {
+  const double centre_x = (kCardScreenX[i] + 1) / 2 * image.width, half_x = 0.3 / 2 * image.width;
+  const int y0 = int((kCardScreenY - kCardHalfSize + 1) / 2 * image.height) - 2;  // GL rows, y up
+  const int y1 = int((kCardScreenY + kCardHalfSize + 1) / 2 * image.height) + 2;
+  double sum = 0, count = 0;
   for (int y = y0; y <= y1; ++y) {
     for (int x = int(centre_x - half_x); x < int(centre_x + half_x); ++x) {
-      const std::uint8_t* p = &rgb[(size_t(y) * width + x) * 3];
-      for (int c = 0; c < 2; ++c) {
-        if (p[c] > 128) {
-          sum[c] += x + 0.5;
-          ++count[c];
-        }
+      if (image.pixel(x, image.height - 1 - y)[channel] > 128) {
+        sum += x + 0.5;
+        ++count;
       }
     }
   }
-  return sum[1] / count[1] - sum[0] / count[0];
+  return sum / count;
+}
+
+// Card i's parallax as the anaglyph shows it: the centroid of its cyan (right-eye) picture minus
+// that of its red (left-eye) picture.
+double measured_parallax_px(const cglab::Image& image, int i) {
+  return channel_centroid(image, i, 1) - channel_centroid(image, i, 0);
 }
 
 class Stereo final : public cglab::Demo {
@@ -179,8 +178,9 @@ class Stereo final : public cglab::Demo {
     cglab::Metrics m{{"stereo_buffers", f.framebuffer.stereo}};
     if (f.params.text("view") != "anaglyph" || f.framebuffer.stereo) return m;
     const char* names[3] = {"near_card", "middle_card", "far_card"};
+    const cglab::Image image = cglab::read_frame(f.width, f.height);
     for (int i = 0; i < 3; ++i) {
-      m.emplace_back(std::string(names[i]) + "_parallax_px", measured_parallax_px(i, f.width, f.height));
+      m.emplace_back(std::string(names[i]) + "_parallax_px", measured_parallax_px(image, i));
       m.emplace_back(std::string(names[i]) + "_predicted_px",
                      predicted_parallax_px(kCardDistance[i], f.params.num("eye_separation"),
                                            f.params.num("convergence"), f.width, f.height));

@@ -18,17 +18,21 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <numbers>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "app/demo.h"
 #include "core/errors.h"
+#include "reference/depth_precision.h"
+#include "toolkit/readback.h"
 #include "toolkit/view.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kFovY = 45 * kPi / 180;
+constexpr double kFovY = 45 * std::numbers::pi / 180;
 constexpr double kHalfWidth = 0.25;  // plane half-size, in units of the distance
 constexpr double kHalfHeight = 0.45;
 constexpr double kOverlap = 0.4;  // the planes overlap for u in [-kOverlap, kOverlap]
@@ -41,17 +45,12 @@ struct PlanePair {
 };
 
 PlanePair plane_pair(const cglab::ParamValues& p) {
-  return {p.num("near"), p.num("far"), p.num("distance"), p.num("separation"), p.num("tilt") * kPi / 180};
+  return {p.num("near"), p.num("far"), p.num("distance"), p.num("separation"), p.num("tilt") * std::numbers::pi / 180};
 }
 
-// The lecture's formula: the eye distance one depth step spans at eye distance z.
-double depth_resolution(double near, double far, double z, int bits) {
-  return z * z * (far - near) / (far * near * std::ldexp(1.0, bits));
-}
-
-// Where fighting shows first: at the planes' far edge.
+// Where fighting shows first: at the planes' far edge, the first-order depth step there.
 double predicted_separation(const PlanePair& s, int bits) {
-  return depth_resolution(s.near, s.far, s.farthest(), bits);
+  return cglab::depth::first_order_step(s.farthest(), s.near, s.far, bits);
 }
 
 struct Eye {
@@ -152,21 +151,11 @@ double minimal_separation(double predicted, double max_separation, const std::fu
 // The largest separation the scene has room for: the green plane stays behind the near plane.
 double room_for_separation(const PlanePair& s) { return (s.nearest() - s.near) * 0.999; }
 
-cglab::Image read_color(int width, int height) {
-  cglab::Image image{width, height, std::vector<std::uint8_t>(size_t(width) * height * 3)};
-  std::vector<std::uint8_t> bottom_up(image.rgb.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  const size_t row = size_t(width) * 3;
-  for (int y = 0; y < height; ++y) std::copy_n(&bottom_up[(height - 1 - y) * row], row, &image.rgb[y * row]);
-  return image;
-}
-
 // Renders the planes in the current context and tells whether any red pixel is left in the overlap.
 bool fights_here(const PlanePair& s, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_planes(s, double(width) / height);
-  return fighting_fraction(read_color(width, height), s) > 0;
+  return fighting_fraction(cglab::read_frame(width, height), s) > 0;
 }
 
 constexpr int kDepthBits[] = {16, 24, 32};
@@ -335,16 +324,7 @@ class ZFighting final : public cglab::Demo {
       draw_planes(scene, aspect);
       return;
     }
-    std::vector<std::pair<double, double>> measured;
-    for (double log_ratio : plot_ratios()) {
-      PlanePair s = scene;
-      s.near = s.far / std::pow(10.0, log_ratio);
-      const double found = minimal_separation(predicted_separation(s, bits), room_for_separation(s), [&](double sep) {
-        s.separation = sep;
-        return fights_here(s, f.width, f.height);
-      });
-      if (!std::isnan(found)) measured.emplace_back(log_ratio, found);
-    }
+    const std::vector<std::pair<double, double>>& measured = measured_points(f);  // once per parameter set
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     draw_plot(scene, bits, measured, f.width, f.height);
   }
@@ -354,7 +334,7 @@ class ZFighting final : public cglab::Demo {
     cglab::Metrics m{{"depth_bits", f.framebuffer.depth_bits},
                      {"predicted_separation_at_far_edge", predicted_separation(s, f.framebuffer.depth_bits)}};
     if (f.params.text("view") == "scene")
-      m.emplace_back("fighting_fraction", fighting_fraction(read_color(f.width, f.height), s));
+      m.emplace_back("fighting_fraction", fighting_fraction(cglab::read_frame(f.width, f.height), s));
     return m;
   }
 
@@ -378,7 +358,7 @@ class ZFighting final : public cglab::Demo {
           s.emplace_back("separation", number(sep));
           return s;
         };
-        PlanePair scene{near, 100, 10, 0, 60 * kPi / 180};
+        PlanePair scene{near, 100, 10, 0, 60 * std::numbers::pi / 180};
         const double predicted = predicted_separation(scene, bits);
         const cglab::BenchSample at_predicted = runner.measure(with_separation(predicted));
         const double measured = minimal_separation(predicted, room_for_separation(scene), [&](double sep) {
@@ -399,6 +379,37 @@ class ZFighting final : public cglab::Demo {
       }
     }
   }
+
+ private:
+  // The plot's measured points: for each far/near ratio, the smallest separation that renders
+  // without fighting, found by rendering in this context. Computed for the first frame of a
+  // parameter set and frame size, then kept (a window redraws 60 times a second).
+  const std::vector<std::pair<double, double>>& measured_points(const cglab::Frame& f) {
+    if (measured_ && measured_->params == f.params.all() && measured_->width == f.width &&
+        measured_->height == f.height) {
+      return measured_->points;
+    }
+    const int bits = f.params.choice_value("depth_bits");
+    PlotMeasurement m{f.params.all(), f.width, f.height, {}};
+    for (double log_ratio : plot_ratios()) {
+      PlanePair s = plane_pair(f.params);
+      s.near = s.far / std::pow(10.0, log_ratio);
+      const double found = minimal_separation(predicted_separation(s, bits), room_for_separation(s), [&](double sep) {
+        s.separation = sep;
+        return fights_here(s, f.width, f.height);
+      });
+      if (!std::isnan(found)) m.points.emplace_back(log_ratio, found);
+    }
+    measured_ = std::move(m);
+    return measured_->points;
+  }
+
+  struct PlotMeasurement {
+    std::map<std::string, std::string> params;
+    int width, height;
+    std::vector<std::pair<double, double>> points;  // log10(far/near), minimal separation
+  };
+  std::optional<PlotMeasurement> measured_;
 };
 
 }  // namespace

@@ -16,19 +16,6 @@ namespace {
 using cglab::testing::DemoHarness;
 constexpr int kSize = 256;
 
-// The bar's centre on one image row (0 = top), -1 without a bar.
-double bar_on_row(const cglab::Image& image, int row) {
-  double sum = 0, count = 0;
-  for (int x = 0; x < image.width; ++x) {
-    const std::uint8_t* p = image.pixel(x, row);
-    if (p[0] > 200 && p[1] > 200 && p[2] > 150) {
-      sum += x + 0.5;
-      ++count;
-    }
-  }
-  return count ? sum / count : -1;
-}
-
 double expected_px(double time, double speed) {
   return (0.15 + speed * time - std::floor(0.15 + speed * time)) * kSize;
 }
@@ -41,7 +28,7 @@ TEST(DoubleBuffer, WithoutVsyncTheFrameChangesAtTheTearLine) {
   const int tear_row = int(std::lround(tear * kSize));
   for (int row = 0; row < kSize * 0.88; ++row) {  // above the ruler
     const double want = row < tear_row ? expected_px(time, speed) : expected_px(time + 1 / kRefreshHz, speed);
-    EXPECT_NEAR(bar_on_row(image, row), want, 0.6) << "row " << row << ", tear row " << tear_row;
+    EXPECT_NEAR(bar_centre_on_row(image, row), want, 0.6) << "row " << row << ", tear row " << tear_row;
   }
   EXPECT_GT(std::abs(expected_px(time + 1 / kRefreshHz, speed) - expected_px(time, speed)), 10) << "a visible tear";
 }
@@ -50,9 +37,9 @@ TEST(DoubleBuffer, SingleBufferingShowsTheHalfDrawnFrame) {
   DemoHarness h(std::make_unique<DoubleBufferDemo>(), "single_buffered", {}, kSize, kSize);
   const cglab::Image image = h.draw(0.2);
   const int tear_row = int(std::lround(0.45 * kSize));
-  EXPECT_NEAR(bar_on_row(image, tear_row - 2), expected_px(0.2, 3), 0.6) << "frame N above";
+  EXPECT_NEAR(bar_centre_on_row(image, tear_row - 2), expected_px(0.2, 3), 0.6) << "frame N above";
   for (int row = tear_row; row < kSize * 0.88; ++row) {
-    ASSERT_EQ(bar_on_row(image, row), -1) << "row " << row << ": the bar of frame N+1 is not drawn yet";
+    ASSERT_EQ(bar_centre_on_row(image, row), -1) << "row " << row << ": the bar of frame N+1 is not drawn yet";
     EXPECT_GT(image.pixel(kSize / 2, row)[2], 40) << "row " << row << ": but its background is";
   }
 }
@@ -60,7 +47,8 @@ TEST(DoubleBuffer, SingleBufferingShowsTheHalfDrawnFrame) {
 TEST(DoubleBuffer, VsyncShowsOneWholeFrame) {
   DemoHarness h(std::make_unique<DoubleBufferDemo>(), "vsync", {}, kSize, kSize);
   const cglab::Image image = h.draw(0.4);
-  for (int row = 0; row < kSize * 0.88; ++row) EXPECT_NEAR(bar_on_row(image, row), expected_px(0.4, 3), 0.6) << row;
+  for (int row = 0; row < kSize * 0.88; ++row)
+    EXPECT_NEAR(bar_centre_on_row(image, row), expected_px(0.4, 3), 0.6) << row;
   EXPECT_EQ(h.metric("bar_centre_top_px"), h.metric("bar_centre_bottom_px"));
 }
 

@@ -14,23 +14,6 @@ namespace {
 using cglab::testing::DemoHarness;
 constexpr int kSize = 256;
 
-// The centroid of the pixels whose `channel` is lit, inside card i's columns and rows.
-double channel_centroid(const cglab::Image& image, int card, int channel) {
-  const int centre = int((kCardScreenX[card] + 1) / 2 * kSize), half = kSize * 3 / 20;
-  const int top = int((1 - kCardScreenY - kCardHalfSize) / 2 * kSize) - 2;
-  const int bottom = int((1 - kCardScreenY + kCardHalfSize) / 2 * kSize) + 2;
-  double sum = 0, count = 0;
-  for (int y = top; y <= bottom; ++y) {
-    for (int x = centre - half; x < centre + half; ++x) {
-      if (image.pixel(x, y)[channel] > 128) {
-        sum += x + 0.5;
-        ++count;
-      }
-    }
-  }
-  return sum / count;
-}
-
 TEST(Stereo, AnaglyphParallaxIsSeparationTimesOneMinusConvergenceOverDistance) {
   for (const auto& [separation, convergence] : {std::pair{0.3, 6.0}, {0.5, 6.0}, {0.3, 3.5}, {0.2, 12.0}}) {
     DemoHarness h(std::make_unique<StereoDemo>(), "anaglyph",
@@ -41,7 +24,7 @@ TEST(Stereo, AnaglyphParallaxIsSeparationTimesOneMinusConvergenceOverDistance) {
       const double z = kCardDistance[card];
       const double window_width = 2 * convergence * std::tan(kFovY / 2);  // the convergence plane, aspect 1
       const double want = separation * (1 - convergence / z) / window_width * kSize;
-      const double got = channel_centroid(image, card, 1) - channel_centroid(image, card, 0);
+      const double got = measured_parallax_px(image, card);
       EXPECT_NEAR(got, want, 0.75) << "card at z=" << z << ", e=" << separation << ", c=" << convergence;
       if (z == convergence) {
         EXPECT_NEAR(got, 0, 0.1) << "on the convergence plane both eyes agree";

@@ -1,5 +1,5 @@
 // zfighting on real GL pixels: the smallest separation that renders without fighting, found by
-// bisection, lies within 0.25x..4x of the lecture's depth resolution Δz ≈ z²·(f-n)/(f·n·2^bits);
+// bisection, lies within 0.25x..4x of the first-order depth step Δz ≈ z²·(f-n)/(f·n·2^bits);
 // the fighting fraction is > 0 for coplanar planes and 0 well above Δz; bad values are usage errors.
 #include <gtest/gtest.h>
 
@@ -59,13 +59,6 @@ TEST(ZFighting, FewerBitsFightMore) {
   DemoHarness h24 = harness({{"near", "0.05"}, {"depth_bits", "24"}});
   EXPECT_GT(fraction16, 0.05);
   EXPECT_EQ(fighting_at(h24, 0.02), 0);
-}
-
-TEST(ZFighting, DepthResolutionFormula) {
-  // z = 10, n = 1, f = 100, 16 bits: 100 * 99 / (100 * 65536).
-  EXPECT_DOUBLE_EQ(depth_resolution(1, 100, 10, 16), 99.0 / 65536.0);
-  EXPECT_DOUBLE_EQ(depth_resolution(1, 100, 20, 16), 4 * depth_resolution(1, 100, 10, 16)) << "grows with z²";
-  EXPECT_DOUBLE_EQ(depth_resolution(1, 100, 10, 24), depth_resolution(1, 100, 10, 16) / 256);
 }
 
 TEST(ZFighting, BadValuesAreUsageErrors) {

@@ -1,5 +1,5 @@
 // The depth buffer under glFrustum, read back with glReadPixels(GL_DEPTH_COMPONENT), against the
-// projection formula of common/depth_projection.h,
+// projection formula of reference/depth_precision.h,
 //   z_w = (f+n)/(2(f-n)) + fn/((f-n) z_e) + 1/2,
 // within the quantisation of a 16- and a 24-bit depth buffer (and 32 bits where the backend has
 // them): one step of the buffer plus the float precision llvmpipe interpolates depth in.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "reference/depth_projection.h"
+#include "reference/depth_precision.h"
 #include "support/gl_test_context.h"
 #include "toolkit/readback.h"
 
@@ -134,17 +134,5 @@ TEST_P(DepthBufferBits, EyeDistanceRecoversThePlaneDistanceWithinOneDepthStep) {
 
 INSTANTIATE_TEST_SUITE_P(Bits, DepthBufferBits, ::testing::Values(16, 24, 32),
                          [](const ::testing::TestParamInfo<int>& info) { return std::to_string(info.param) + "bit"; });
-
-TEST(DepthProjection, FormulaMapsNearToZeroFarToOneAndIsInvertedByEyeDistance) {
-  for (const auto& [n, f] : {std::pair{1.0, 10.0}, std::pair{0.1, 1000.0}, std::pair{2.0, 3.0}}) {
-    EXPECT_NEAR(dp::window_depth(-n, n, f), 0.0, 1e-12);
-    EXPECT_NEAR(dp::window_depth(-f, n, f), 1.0, 1e-12);
-    EXPECT_NEAR(dp::window_depth(-2 * f * n / (f + n), n, f), 0.5, 1e-12);  // half the range by ~2n
-    for (double t : {0.0, 0.25, 0.5, 0.9, 1.0}) {
-      const double d = n + t * (f - n);
-      EXPECT_NEAR(dp::eye_distance(dp::window_depth(-d, n, f), n, f), d, 1e-9 * f);
-    }
-  }
-}
 
 }  // namespace
