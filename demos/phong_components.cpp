@@ -8,6 +8,8 @@
 // the light's I_in (glLight GL_DIFFUSE and GL_SPECULAR), the material constants k_a, k_d, k_s and
 // the emission, per colour channel (glMaterial GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION),
 // the exponent S (GL_SHININESS), the light's direction l, and with several lights the sum over them.
+// The specular term is what GL computes, Blinn's (h.N)^S, except with reflection=phong (the
+// phong_term variant): the per-pixel shader then draws the lecture's (r.a)^S.
 #include "lighting/lit_demo.h"
 
 namespace {
@@ -46,7 +48,8 @@ class PhongComponents final : public cglab::LitDemo {
                            "components: ambient, diffuse, specular, emission alone, then summed; sum: one sphere"),
          ParamSpec::toggle("ambient", true, "sum: include I_a k_a"),
          ParamSpec::toggle("diffuse", true, "sum: include I_in k_d (l.N)"),
-         ParamSpec::toggle("specular", true, "sum: include I_in k_s (r.a)^S"),
+         ParamSpec::toggle("specular", true,
+                           "sum: include I_in k_s (h.N)^S (GL's Blinn term; (r.a)^S with reflection=phong)"),
          ParamSpec::toggle("emission", false, "sum: include the emissive colour"),
          ParamSpec::number("ambient_light", 0.35, 0, 1, "I_a: glLightModel GL_LIGHT_MODEL_AMBIENT, grey"),
          ParamSpec::integral("lights", 1, 1, 3,
@@ -66,7 +69,7 @@ class PhongComponents final : public cglab::LitDemo {
             .section = "7.2 Phong Reflexionsmodell",
             .summary = "ambient, diffuse, specular and emissive components alone and summed, per colour channel",
             .variants = {{"components",
-                          "top: ambient, diffuse, specular alone; bottom: emission, a+d+s, a+d+s+emission",
+                          "top: ambient, diffuse, specular (h.N)^S alone; bottom: emission, a+d+s, a+d+s+emission",
                           {}},
                          {"sum", "one sphere: I = I_a k_a + I_in (k_d (l.N) + k_s (h.N)^S)", {{"layout", "sum"}}},
                          {"several_lights",

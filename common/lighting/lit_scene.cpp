@@ -7,6 +7,7 @@
 
 #include "lighting/gl_state.h"
 #include "toolkit/readback.h"
+#include "toolkit/shapes.h"
 
 namespace cglab {
 
@@ -87,13 +88,7 @@ const Mesh& MeshCache::square(int cells) {
 void draw_light_marker(const glm::dvec3& position) {
   glDisable(GL_LIGHTING);
   glColor3f(1, 1, 0.7f);
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex3d(position.x, position.y, position.z);
-  for (int i = 0; i <= 16; ++i) {
-    glVertex3d(position.x + 0.04 * std::cos(i * std::numbers::pi / 8),
-               position.y + 0.04 * std::sin(i * std::numbers::pi / 8), position.z);
-  }
-  glEnd();
+  shapes::disc(position, 0.04, 16);
 }
 
 void LitScene::begin(const Frame& frame) {
