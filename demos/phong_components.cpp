@@ -144,10 +144,11 @@ class PhongComponents final : public cglab::LitDemo {
       for (int i = 0; i < 6; ++i) {
         set_material(components[i]);
         scene_.draw_sphere(sphere, {(i % 3 - 1) * dx, i < 3 ? 0.5 : -0.5, cglab::kSphereZ},
-                           std::min(0.3 * aspect, 0.44));
+                           std::min(0.3 * aspect, 0.34));
       }
     }
     scene_.shading.end();
+    label(p);
     scene_.end();
   }
 
@@ -155,6 +156,29 @@ class PhongComponents final : public cglab::LitDemo {
     cglab::Metrics m = LitDemo::metrics(f);
     m.emplace_back("lights", f.params.integer("lights"));
     return m;
+  }
+
+ private:
+  // Which sphere shows which component, and the specular term drawn.
+  void label(const cglab::ParamValues& p) const {
+    const bool blinn = scene_.shading.term() == cglab::lighting::SpecularTerm::blinn;
+    std::string term = std::string("specular ") + (blinn ? "(h·N)ˢ" : "(r·a)ˢ") + ", S = " + p.text("shininess");
+    if (p.integer("lights") > 1) term += ", " + p.text("lights") + " lights";
+    if (p.text("layout") == "sum") {
+      std::string sum;
+      for (const char* part : {"ambient", "diffuse", "specular", "emission"}) {
+        if (p.on(part)) sum += (sum.empty() ? "" : " + ") + std::string(part);
+      }
+      scene_.label(sum.empty() ? "no component" : sum, 0, 0.98);
+      scene_.label(term, 0, -0.84);
+      return;
+    }
+    const char* names[6] = {"ambient (a)", "diffuse (d)", "specular (s)", "emission (e)", "a+d+s", "a+d+s+e"};
+    for (int i = 0; i < 6; ++i) {
+      const cglab::SphereProbe& sphere = scene_.spheres()[i];
+      scene_.label(names[i], sphere.centre.x, sphere.centre.y - sphere.radius - 0.03);
+    }
+    scene_.label(term, 0, 0.98);
   }
 };
 

@@ -8,6 +8,7 @@
 #include "lighting/gl_state.h"
 #include "toolkit/readback.h"
 #include "toolkit/shapes.h"
+#include "toolkit/text.h"
 
 namespace cglab {
 
@@ -94,6 +95,8 @@ void draw_light_marker(const glm::dvec3& position) {
 void LitScene::begin(const Frame& frame) {
   const double aspect = double(frame.width) / frame.height;
   view_ = {-aspect, aspect, -1, 1};
+  width_ = frame.width;
+  height_ = frame.height;
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(view_.left, view_.right, view_.bottom, view_.top, 1, 20);
@@ -131,6 +134,19 @@ void LitScene::remember(const glm::dvec3& centre, double radius, double open_deg
   SphereProbe probe{centre, radius, lighting::read_lighting_state(), open_degrees, pole};
   probe.state.specular_term = shading.term();
   spheres_.push_back(probe);
+}
+
+void LitScene::label(std::string_view utf8, double x, double y) const {
+  const int pixels = std::max(10, std::min(width_, height_) / 20);
+  const int px = int(std::lround((x - view_.left) / (view_.right - view_.left) * width_));
+  int baseline = int(std::lround((y - view_.bottom) / (view_.top - view_.bottom) * height_)) - text::ascent(pixels);
+  const text::Style style{.pixels = pixels, .r = 0.85f, .g = 0.85f, .b = 0.85f, .align = text::Align::centre};
+  for (size_t start = 0; start <= utf8.size();) {
+    const size_t end = std::min(utf8.find('\n', start), utf8.size());
+    text::draw(utf8.substr(start, end - start), px, baseline, style);
+    baseline -= text::ascent(pixels) + text::descent(pixels) + pixels / 5;
+    start = end + 1;
+  }
 }
 
 void LitScene::draw_wall(int cells, const GLfloat (&colour)[4]) {

@@ -6,6 +6,7 @@
 // (lit_demo.h) is the base the demos derive from.
 #pragma once
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "app/demo.h"
@@ -76,6 +77,11 @@ class LitScene {
   // (`colour` for GL_AMBIENT_AND_DIFFUSE, black GL_SPECULAR) so only the light's diffuse term shows.
   void draw_wall(int cells, const GLfloat (&colour)[4]);
 
+  // A label in the picture (toolkit/text.h, whole pixels), centred on view x, the top of its
+  // first line at view y; lines split at '\n'. The em size is 1/20 of the frame's shorter side (at least
+  // 10 pixels). Place labels where no sphere is: the metrics read the pixels.
+  void label(std::string_view utf8, double x, double y) const;
+
   // Of the spheres drawn (inner 90%): reference_max_error_lsb, reference_rms_error_lsb and
   // reference_pixels (probe.h), and saturated_pixels, those with a channel at 255 (clipped to
   // white or to a full primary).
@@ -92,6 +98,7 @@ class LitScene {
   void remember(const glm::dvec3& centre, double radius, double open_degrees, const glm::dvec3& pole);
 
   OrthoView view_{-1, 1, -1, 1};
+  int width_ = 1, height_ = 1;  // the frame's pixels
   std::vector<SphereProbe> spheres_;
 };
 

@@ -125,7 +125,7 @@ TEST(PhongComponents, TheHighlightPeaksWhereTheNormalIsTheHalfwayVector) {
   }
 }
 
-// lights=3 adds the orange light from below (0.3, -1, 0.5) to lights=2: nothing gets darker, and
+// lights=3 adds the orange light from below (0.3, -1, 0.5) to lights=2: no sphere pixel gets darker, and
 // where that light falls the red channel gains most, then green, then blue (its colour 1, .55, .15).
 TEST(PhongComponents, EachLightAddsItsOwnTerms) {
   DemoHarness three(std::make_unique<PhongComponentsDemo>(), "several_lights", {}, kWidth, kHeight);
@@ -133,7 +133,12 @@ TEST(PhongComponents, EachLightAddsItsOwnTerms) {
   DemoHarness two(std::make_unique<PhongComponentsDemo>(), "several_lights", {{"lights", "2"}}, kWidth, kHeight);
   const cglab::Image without = two.draw();
   const cglab::SphereProbe& sphere = lit_scene(three).spheres()[0];
-  for (size_t i = 0; i < with.rgb.size(); ++i) ASSERT_GE(with.rgb[i] + 1, without.rgb[i]) << "byte " << i;
+  for (const auto& [dx, dy] : inner_offsets(sphere.radius * kHeight / 2)) {
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_GE(offset_pixel(with, sphere, dx, dy)[c] + 1, offset_pixel(without, sphere, dx, dy)[c])
+          << "(" << dx << ", " << dy << ") channel " << c;
+    }
+  }
   const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, -1, 0.5));
   const std::uint8_t* a = sphere_pixel(with, lit_scene(three).view(), sphere, 0.8 * n.x, 0.8 * n.y);
   const std::uint8_t* b = sphere_pixel(without, lit_scene(two).view(), sphere, 0.8 * n.x, 0.8 * n.y);
@@ -153,6 +158,25 @@ TEST(PhongComponents, TheHighlightHasTheLightsColour) {
   EXPECT_GT(highlight[1], highlight[2] + 60);
   const std::uint8_t* diffuse = sphere_pixel(frame, lit_scene(h).view(), sphere, 0.5, -0.5);
   EXPECT_GT(diffuse[2], diffuse[0] + 30) << "the diffuse colour k_d I_in stays blue";
+}
+
+// Under each sphere its name: light text pixels on the black background, none of them inside the
+// spheres the metrics check (the reference error stays within 2 LSB).
+TEST(PhongComponents, EverySphereIsLabelled) {
+  DemoHarness h(std::make_unique<PhongComponentsDemo>(), "components", {{"shading", "per_pixel"}}, kWidth, kHeight);
+  const cglab::Image frame = h.draw();
+  const cglab::OrthoView& view = lit_scene(h).view();
+  for (const cglab::SphereProbe& sphere : lit_scene(h).spheres()) {
+    int text = 0;
+    for (double y = sphere.centre.y - sphere.radius - 0.04; y > sphere.centre.y - sphere.radius - 0.12;
+         y -= 0.5 / kHeight) {
+      for (double x = sphere.centre.x - sphere.radius; x < sphere.centre.x + sphere.radius; x += 0.5 / kHeight) {
+        text += cglab::testing::pixel_at(frame, view, x, y)[1] > 100;
+      }
+    }
+    EXPECT_GT(text, 40) << "a label under the sphere at x = " << sphere.centre.x << ", y = " << sphere.centre.y;
+  }
+  EXPECT_LE(h.metric("reference_max_error_lsb"), 2);
 }
 
 }  // namespace
