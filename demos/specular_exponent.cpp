@@ -5,6 +5,10 @@
 //
 // With shading=gouraud GL evaluates the highlight at the vertices only: a sharp highlight
 // (large S) falls between vertices and comes out faceted or too dim; shading=per_pixel does not.
+//
+// Every S stays readable, none clipped to white: (h.N)^S <= h.N for S >= 1, so no point is brighter
+// than I_a k_a + I_in |k_d l + k_s h| (the largest k_d (l.N) + k_s (h.N) over unit normals N), and
+// the light's I_in = 0.55 keeps that at 0.95 for the default material and direction (tested).
 #include "lighting/lit_demo.h"
 
 namespace {
@@ -15,10 +19,15 @@ class SpecularExponent final : public cglab::LitDemo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
+    const ParamSpec light =
+        ParamSpec::number("light", 0.55, 0, 2, "I_in, grey: GL_LIGHT0's GL_DIFFUSE and GL_SPECULAR");
     return {.name = "specular_exponent",
             .section = "7.2 Spiegelnde Reflexion: Auswirkung des Spiegelungsexponenten",
             .summary = "the specular exponent S from 1 to 128: wide highlights for small S, point-like for large S",
-            .variants = {{"gouraud", "S = 1 .. 128 with fixed-function lighting per vertex (Blinn's (h.N)^S)", {}},
+            .variants = {{"gouraud",
+                          "S = 1 .. 128 with fixed-function lighting per vertex (Blinn's (h.N)^S); I_in = " +
+                              light.default_value + " keeps every S below white",
+                          {}},
                          {"per_pixel",
                           "the same with per-pixel lighting: the sharp highlights are round",
                           {{"shading", "per_pixel"}}},
@@ -30,7 +39,7 @@ class SpecularExponent final : public cglab::LitDemo {
                           {{"shading", "per_pixel"}, {"diffuse", "0"}}}},
             .params = cglab::with_lit_scene_params(
                 {ParamSpec::number("diffuse", 0.55, 0, 1, "k_d, grey: glMaterial GL_AMBIENT_AND_DIFFUSE"),
-                 ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"),
+                 ParamSpec::number("specular", 1, 0, 1, "k_s, grey: glMaterial GL_SPECULAR"), light,
                  ParamSpec::number("light_x", -0.5, -3, 3, "direction to the light (x, y, 1), w = 0"),
                  ParamSpec::number("light_y", 0.6, -3, 3, "direction to the light (x, y, 1), w = 0")},
                 "gouraud", 32)};
@@ -41,7 +50,11 @@ class SpecularExponent final : public cglab::LitDemo {
     scene_.begin(f);
 
     const GLfloat direction[4] = {GLfloat(p.num("light_x")), GLfloat(p.num("light_y")), 1, 0};
-    glLightfv(GL_LIGHT0, GL_POSITION, direction);  // GL_LIGHT0: white diffuse and specular by default
+    const GLfloat I = GLfloat(p.num("light"));
+    const GLfloat intensity[4] = {I, I, I, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, direction);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, intensity);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, intensity);
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHTING);
     const GLfloat kd = GLfloat(p.num("diffuse")), ks = GLfloat(p.num("specular"));
