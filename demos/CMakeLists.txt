@@ -13,5 +13,6 @@ cglab_add_demo(phong_vs_blinn)
 cglab_add_demo(attenuation)
 cglab_add_demo(light_sources)
 cglab_add_demo(materials)
+cglab_add_demo(shading)
 
 cglab_write_demo_list()
