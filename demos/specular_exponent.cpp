@@ -67,7 +67,9 @@ class SpecularExponent final : public cglab::LitDemo {
     scene_.shading.begin(p);
     for (int i = 0; i < 8; ++i) {
       glMaterialf(GL_FRONT, GL_SHININESS, kExponents[i]);  // S
-      scene_.draw_sphere(sphere, {(i % 4 - 1.5) * dx, i < 4 ? 0.5 : -0.5, cglab::kSphereZ}, radius);
+      const glm::dvec3 centre((i % 4 - 1.5) * dx, i < 4 ? 0.5 : -0.5, cglab::kSphereZ);
+      scene_.draw_sphere(sphere, centre, radius);
+      scene_.label("S = " + std::to_string(int(kExponents[i])), centre.x, centre.y - radius - 0.03);
     }
     scene_.shading.end();
     scene_.end();

@@ -165,16 +165,9 @@ TEST(PhongComponents, TheHighlightHasTheLightsColour) {
 TEST(PhongComponents, EverySphereIsLabelled) {
   DemoHarness h(std::make_unique<PhongComponentsDemo>(), "components", {{"shading", "per_pixel"}}, kWidth, kHeight);
   const cglab::Image frame = h.draw();
-  const cglab::OrthoView& view = lit_scene(h).view();
   for (const cglab::SphereProbe& sphere : lit_scene(h).spheres()) {
-    int text = 0;
-    for (double y = sphere.centre.y - sphere.radius - 0.04; y > sphere.centre.y - sphere.radius - 0.12;
-         y -= 0.5 / kHeight) {
-      for (double x = sphere.centre.x - sphere.radius; x < sphere.centre.x + sphere.radius; x += 0.5 / kHeight) {
-        text += cglab::testing::pixel_at(frame, view, x, y)[1] > 100;
-      }
-    }
-    EXPECT_GT(text, 40) << "a label under the sphere at x = " << sphere.centre.x << ", y = " << sphere.centre.y;
+    EXPECT_GT(cglab::testing::label_pixels_below(frame, lit_scene(h).view(), sphere), 40)
+        << "a label under the sphere at x = " << sphere.centre.x << ", y = " << sphere.centre.y;
   }
   EXPECT_LE(h.metric("reference_max_error_lsb"), 2);
 }

@@ -93,4 +93,15 @@ TEST(SpecularExponent, GouraudLosesTheSharpHighlights) {
             cglab::testing::brightest_pixel(round, lit_scene(per_pixel).view(), lit_scene(per_pixel).spheres()[7])[1]);
 }
 
+// Under each sphere its S, outside the pixels the metrics check.
+TEST(SpecularExponent, EverySphereIsLabelledWithItsS) {
+  DemoHarness h(std::make_unique<SpecularExponentDemo>(), "per_pixel", {{"slices", "256"}}, kSize, kSize);
+  const cglab::Image frame = h.draw();
+  for (const cglab::SphereProbe& sphere : lit_scene(h).spheres()) {
+    EXPECT_GT(cglab::testing::label_pixels_below(frame, lit_scene(h).view(), sphere), 20)
+        << "S = " << sphere.state.front.shininess;
+  }
+  EXPECT_LE(h.metric("reference_max_error_lsb"), 2);
+}
+
 }  // namespace

@@ -48,4 +48,17 @@ inline std::array<int, 3> brightest_pixel(const Image& frame, const OrthoView& v
   return best;
 }
 
+// Light pixels (green > 100) in the band from 0.04 to 0.12 below a sphere, as wide as the sphere:
+// where LitScene::label puts its name.
+inline int label_pixels_below(const Image& frame, const OrthoView& view, const SphereProbe& sphere) {
+  const double step = (view.top - view.bottom) / frame.height / 2;
+  int lit = 0;
+  for (double y = sphere.centre.y - sphere.radius - 0.04; y > sphere.centre.y - sphere.radius - 0.12; y -= step) {
+    for (double x = sphere.centre.x - sphere.radius; x < sphere.centre.x + sphere.radius; x += step) {
+      lit += pixel_at(frame, view, x, y)[1] > 100;
+    }
+  }
+  return lit;
+}
+
 }  // namespace cglab::testing
