@@ -29,9 +29,9 @@ gallery: build
 golden: build
 	$(SUITE) --out out/golden golden
 
-# `make bench DEMO=name` benches one demo (no process-cost rows).
+# `make bench DEMO=name` benches one demo (no process-cost rows); SIZE=WxH another frame size.
 bench: build
-	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa --plots tools/plots $(if $(DEMO),--only $(DEMO))
+	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa --plots tools/plots $(if $(DEMO),--only $(DEMO)) $(if $(SIZE),--size $(SIZE))
 
 format:
 	git ls-files -z '*.cpp' '*.h' '*.c' | xargs -0 clang-format -i

@@ -18,6 +18,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "app/demo.h"
 #include "core/errors.h"
@@ -182,7 +183,29 @@ std::vector<Panel> layout_panels(const ParamValues& p, int width, int height) {
     }
     return panels;
   }
-  return {{{0, 0, width, height}, p.text("method"), tessellation, overlay, ""}};
+  // One picture above a band for its caption.
+  return {{{0, band, width, height - band}, p.text("method"), tessellation, overlay, ""}};
+}
+
+// The exact picture as GL would store it: 8 bits, rounded.
+cglab::Image rounded(const cglab::ExactFrame& exact) {
+  cglab::Image image{exact.width(), exact.height(),
+                     std::vector<std::uint8_t>(size_t(exact.width()) * exact.height() * 3)};
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      for (int k = 0; k < 3; ++k) {
+        image.pixel(x, y)[k] = std::uint8_t(std::lround(std::clamp(exact.colour(x, y)[k], 0.0, 1.0) * 255));
+      }
+    }
+  }
+  return image;
+}
+
+// The viewport's pixels of `from` into `into` (both of the frame's size).
+void paste(const cglab::Image& from, const cglab::Viewport& v, cglab::Image& into) {
+  for (int y = into.height - v.y - v.height; y < into.height - v.y; ++y) {
+    std::copy_n(from.pixel(v.x, y), 3 * v.width, into.pixel(v.x, y));
+  }
 }
 
 // The error heat map: navy (0) - blue - green - yellow - red (>= scale LSB).
@@ -337,6 +360,48 @@ class Shading final : public cglab::Demo {
                          {prefix + "triangles", triangles}});
     }
     return m;
+  }
+
+  // Run time against error: every method at every tessellation, the default scene (the sphere under
+  // the point light, one picture), each frame against the exact picture: inside the silhouette
+  // (rmse_lsb, inside_max_error_lsb) and on it (silhouette_rmse_lsb, silhouette_pixels). The
+  // fixed columns compare the whole picture, background included, with the exact one rounded to
+  // 8 bits.
+  void bench(cglab::BenchRunner& runner) override {
+    const cglab::DemoInfo demo = info();  // params refers to its specs
+    cglab::Settings settings;             // every parameter at its default, whatever the variant
+    for (const ParamSpec& spec : demo.params) settings.emplace_back(spec.name, spec.default_value);
+    ParamValues params(demo.params);
+    std::optional<cglab::ExactFrame> exact;
+    cglab::Image exact_image;
+    for (const std::string& method : kMethods) {
+      for (int tessellation : {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512}) {
+        cglab::Settings run = settings;
+        run.insert(run.end(), {{"method", method}, {"tessellation", std::to_string(tessellation)}});
+        const cglab::BenchSample sample = runner.measure(run);
+        for (const auto& [name, value] : run) params.set(name, value);
+        const std::vector<Panel> panels = layout_panels(params, sample.image.width, sample.image.height);
+        const Panel& panel = panels.front();
+        if (!exact) {  // the same for every method and tessellation
+          frame_width_ = sample.image.width;
+          frame_height_ = sample.image.height;
+          exact.emplace(frame_width_, frame_height_, glm::dvec3(0));
+          exact->render(surface(params), projection_matrix(panel.viewport), model_matrix(params),
+                        lighting_state(params, 0), panel.viewport);
+          exact_image = rounded(*exact);
+        }
+        const cglab::ExactError e = cglab::exact_error(sample.image, *exact, panel.viewport, kBackground);
+        cglab::Image reference = sample.image;  // the caption below the picture as drawn
+        paste(exact_image, panel.viewport, reference);
+        runner.row(method, std::to_string(tessellation), sample, reference,
+                   {{"tessellation", tessellation},
+                    {"triangles", double(arrays(params, method, tessellation).triangles())},
+                    {"rmse_lsb", e.inside.rms_lsb},
+                    {"inside_max_error_lsb", e.inside.max_lsb},
+                    {"silhouette_rmse_lsb", e.silhouette.rms_lsb},
+                    {"silhouette_pixels", double(e.silhouette.pixels)}});
+      }
+    }
   }
 
  private:
@@ -590,14 +655,7 @@ class Shading final : public cglab::Demo {
 
   // The exact picture into the viewport's pixels of `image`.
   void put_exact(const ParamValues& p, const cglab::Viewport& v, cglab::Image& image) {
-    const cglab::ExactFrame& exact = exact_frame(p, v);
-    for (int y = image.height - v.y - v.height; y < image.height - v.y; ++y) {
-      for (int x = v.x; x < v.x + v.width; ++x) {
-        for (int k = 0; k < 3; ++k) {
-          image.pixel(x, y)[k] = std::uint8_t(std::lround(std::clamp(exact.colour(x, y)[k], 0.0, 1.0) * 255));
-        }
-      }
-    }
+    paste(rounded(exact_frame(p, v)), v, image);
   }
 
   // view=error: the viewport's pixels of `image` become the heat map of the frame's difference

@@ -6,7 +6,8 @@
 //   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, plotted into
 //            <out>/<demo>.png by <plots>/<demo>.gp where the demo has such a gnuplot script, and the
 //            cost of a render process against a bare OSMesa program into <out>/process.csv (the
-//            programs take turns run by run). --only DEMO benches one demo and skips the process cost.
+//            programs take turns run by run). --only DEMO benches one demo and skips the process cost;
+//            --size WxH benches at another size than the goldens' (the process cost stays at theirs).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -219,7 +220,7 @@ void plot(const std::string& script, const std::string& csv, const std::string& 
 }
 
 int bench(const Paths& paths, const std::string& bare_osmesa, const std::string& plots, const std::string& only,
-          const std::string& out, int runs) {
+          const std::string& bench_size, const std::string& out, int runs) {
   make_folders(out);
   std::vector<std::string> benched = demos(paths);
   if (!only.empty()) {
@@ -231,8 +232,8 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
     bool header = false;
     for (const auto& backend : backends(paths, demo)) {
       if (backend == "window") continue;
-      const ProcessResult r = run_process({paths.bin_dir + "/" + demo, "--backend", backend, "--bench", "--size",
-                                           std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize)});
+      const ProcessResult r =
+          run_process({paths.bin_dir + "/" + demo, "--backend", backend, "--bench", "--size", bench_size});
       if (r.exit_code != 0) throw RuntimeError(demo + " --bench on " + backend + " failed: " + r.err);
       std::istringstream rows(r.out);
       std::string line;
@@ -305,9 +306,10 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "every demo's --bench, and the render-process cost");
   bench_cmd->add_option("--bare-osmesa", bare, "the bare OSMesa baseline program (left out where not built)");
   bench_cmd->add_option("--runs", runs, "process runs per program")->check(CLI::PositiveNumber);
-  std::string plots, only;
+  std::string plots, only, bench_size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
   bench_cmd->add_option("--plots", plots, "folder of gnuplot scripts <demo>.gp (tools/plots)");
   bench_cmd->add_option("--only", only, "bench this demo only");
+  bench_cmd->add_option("--size", bench_size, "WxH of the demos' --bench (default the goldens' 256x256)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -317,7 +319,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, out);
-    if (bench_cmd->parsed()) return bench(paths, bare, plots, only, out, runs);
+    if (bench_cmd->parsed()) return bench(paths, bare, plots, only, bench_size, out, runs);
     return golden(paths, out);
   } catch (const cglab::UsageError& e) {
     std::cerr << "cglab_suite: usage: " << e.what() << "\n";

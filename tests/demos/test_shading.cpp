@@ -40,7 +40,8 @@ glm::dvec3 corner_vector(const std::vector<GLfloat>& values, const cglab::Mesh& 
   return {values[3 * v], values[3 * v + 1], values[3 * v + 2]};
 }
 
-Raster rasterise(const cglab::Mesh& mesh, const glm::dmat4& modelview, const glm::dmat4& projection) {
+Raster rasterise(const cglab::Mesh& mesh, const glm::dmat4& modelview, const glm::dmat4& projection,
+                 const cglab::Viewport& viewport) {
   Raster r;
   r.pixels.resize(size_t(kSize) * kSize);
   std::vector<double> depth(r.pixels.size(), -INFINITY);  // eye z: larger is nearer
@@ -52,7 +53,8 @@ Raster rasterise(const cglab::Mesh& mesh, const glm::dmat4& modelview, const glm
       r.eye_positions.push_back(eye);
       r.eye_normals.push_back(glm::normalize(normal_matrix * corner_vector(mesh.normals, mesh, 3 * t + k)));
       const glm::dvec4 clip = projection * glm::dvec4(eye, 1);
-      window[k] = (glm::dvec2(clip) / clip.w + 1.0) / 2.0 * double(kSize);
+      window[k] = glm::dvec2(viewport.x, viewport.y) +
+                  (glm::dvec2(clip) / clip.w + 1.0) / 2.0 * glm::dvec2(viewport.width, viewport.height);
     }
     const auto cross = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
       return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -157,7 +159,8 @@ Rendered render(const std::string& variant, const cglab::Settings& settings = {}
   const cglab::IndexedMesh mesh = cglab::make_surface(p.text("surface"))->tessellate(p.integer("tessellation"));
   const cglab::Mesh arrays =
       p.text("method") == "flat" ? cglab::flat_mesh(mesh) : cglab::smooth_mesh(mesh, p.num("crease"));
-  out.raster = rasterise(arrays, model_matrix(p), projection_matrix({0, 0, kSize, kSize}));
+  const cglab::Viewport viewport = layout_panels(p, kSize, kSize).front().viewport;
+  out.raster = rasterise(arrays, model_matrix(p), projection_matrix(viewport), viewport);
   return out;
 }
 
@@ -169,7 +172,8 @@ TEST(Shading, TheReferenceUsesTheMatricesAndLightsGLHolds) {
     double modelview[16], projection[16];
     glGetDoublev(GL_MODELVIEW_MATRIX, modelview);
     glGetDoublev(GL_PROJECTION_MATRIX, projection);
-    const glm::dmat4 m = model_matrix(h.params()), pr = projection_matrix({0, 0, kSize, kSize});
+    const glm::dmat4 m = model_matrix(h.params()),
+                     pr = projection_matrix(layout_panels(h.params(), kSize, kSize).front().viewport);
     for (int i = 0; i < 16; ++i) {
       EXPECT_NEAR(modelview[i], (&m[0][0])[i], 1e-6) << variant;
       EXPECT_NEAR(projection[i], (&pr[0][0])[i], 1e-6) << variant;
@@ -218,8 +222,8 @@ TEST(Shading, FlatTrianglesHaveOneColourEach) {
       differing += !first && it->second != std::array<std::uint8_t, 3>{p[0], p[1], p[2]};
     }
   }
-  EXPECT_GT(colour.size(), 100u);
-  EXPECT_GT(pixels, 10000);
+  EXPECT_GT(colour.size(), 80u);
+  EXPECT_GT(pixels, 8000);
   EXPECT_EQ(differing, 0);
 }
 
