@@ -5,6 +5,7 @@
 
 #include "backends/gl.h"
 #include "core/errors.h"
+#include "toolkit/saved_state.h"
 #include "toolkit/shader.h"
 
 namespace cglab::accum {
@@ -39,6 +40,19 @@ void GLAD_API_PTR emulated_clear_accum(GLfloat r, GLfloat g, GLfloat b, GLfloat 
 void GLAD_API_PTR emulated_clear(GLbitfield mask);
 
 bool entries_are(PFNGLACCUMPROC accum) { return glad_glAccum == accum; }
+
+// Whether the window's draw buffer stores sRGB-encoded colour. Mesa 22.3's glAccum then decodes
+// on GL_ACCUM/GL_LOAD and encodes on GL_RETURN although GL_FRAMEBUFFER_SRGB is off (measured on
+// the sRGB-capable GLX visuals of Xvfb: glClearAccum(0.25) returns as 137, not 64).
+bool srgb_draw_buffer() {
+  GLint buffer = GL_BACK;
+  glGetIntegerv(GL_DRAW_BUFFER, &buffer);
+  const GLenum attachment = buffer == GL_FRONT ? GL_FRONT_LEFT : buffer == GL_BACK ? GL_BACK_LEFT : GLenum(buffer);
+  GLint encoding = GL_LINEAR;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+                                        &encoding);
+  return encoding == GL_SRGB;
+}
 
 }  // namespace
 
@@ -131,10 +145,11 @@ class Emulation {
 
  private:
   // Saves what an operation changes and restores it at the end: bindings by hand, the rest on the
-  // attribute stacks.
+  // attribute stacks (SavedState, which also keeps a pending glColor from being lost).
   class Bracket {
    public:
-    Bracket() {
+    Bracket()
+        : saved_(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_VIEWPORT_BIT | GL_POLYGON_BIT, GL_CLIENT_PIXEL_STORE_BIT) {
       glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
       glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
       glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
@@ -143,8 +158,6 @@ class Emulation {
       glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_);
       glActiveTexture(GL_TEXTURE0);
       glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture_);
-      glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_VIEWPORT_BIT | GL_POLYGON_BIT);
-      glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
       // Only the scissor test, the colour mask and dithering act on glAccum; the rest goes off.
       for (GLenum cap : {GL_ALPHA_TEST, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_BLEND, GL_COLOR_LOGIC_OP, GL_CULL_FACE,
                          GL_POLYGON_STIPPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,
@@ -160,8 +173,6 @@ class Emulation {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_));
       glBindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(pack_));
       glBindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(unpack_));
-      glPopClientAttrib();
-      glPopAttrib();
       glUseProgram(GLuint(program_));
       glBindTexture(GL_TEXTURE_2D, GLuint(texture_));
       glActiveTexture(GLenum(active_));
@@ -169,6 +180,7 @@ class Emulation {
     bool on_window() const { return draw_ == 0 && read_ == 0; }
 
    private:
+    SavedState saved_;  // popped after the bindings are back (members go last)
     GLint draw_ = 0, read_ = 0, program_ = 0, active_ = 0, texture_ = 0, pack_ = 0, unpack_ = 0;
   };
 
@@ -287,13 +299,19 @@ void AccumBuffer::release() {
 
 void AccumBuffer::use(const Frame& frame) {
   const std::string& mode = frame.params.text("accum");
-  const int context_bits = frame.framebuffer.accum_bits;
-  if (mode == "native" && context_bits == 0) {
+  context_bits_ = frame.framebuffer.accum_bits;
+  if (mode == "native" && context_bits_ == 0) {
     throw RuntimeError(
         "accum=native: this context has no accumulation buffer (EGL never has one); use accum=auto or accum=emulated, "
         "or --backend osmesa or window");
   }
-  const Path wanted = mode == "emulated" || context_bits == 0 ? Path::emulated : Path::native;
+  if (context_bits_ > 0 && path_ == Path::none) srgb_ = srgb_draw_buffer();
+  if (mode == "native" && srgb_) {
+    throw RuntimeError(
+        "accum=native: this context's colour buffer is sRGB-encoded and Mesa's glAccum converts it to linear and "
+        "back; use accum=auto or accum=emulated");
+  }
+  const Path wanted = mode == "emulated" || context_bits_ == 0 || srgb_ ? Path::emulated : Path::native;
   const bool installed = entries_are(wanted == Path::native ? guarded_accum : emulated_accum);
   const bool same_size = !emulation_ || (emulation_->width() == frame.width && emulation_->height() == frame.height);
   if (wanted == path_ && installed && same_size) return;
@@ -305,7 +323,7 @@ void AccumBuffer::use(const Frame& frame) {
   }
   if (wanted == Path::native) {
     glad_glAccum = guarded_accum;
-    bits_ = context_bits;
+    bits_ = context_bits_;
   } else {
     emulation_ = std::make_unique<Emulation>(frame.width, frame.height);
     g_emulation = emulation_.get();
@@ -318,7 +336,10 @@ void AccumBuffer::use(const Frame& frame) {
 }
 
 Metrics AccumBuffer::metrics() const {
-  return {{"accum_native", path_ == Path::native ? 1.0 : 0.0}, {"accum_bits", double(bits_)}};
+  return {{"accum_native", path_ == Path::native ? 1.0 : 0.0},
+          {"accum_bits", double(bits_)},
+          {"accum_context_bits", double(context_bits_)},
+          {"accum_context_srgb", srgb_ ? 1.0 : 0.0}};
 }
 
 }  // namespace cglab::accum

@@ -6,7 +6,9 @@
 //   visual with one). glad's glAccum entry then goes through a guard that refuses a NaN or
 //   infinite f with GL_INVALID_VALUE (GL leaves it undefined; Mesa 22.3 stores 0 or nothing) and
 //   otherwise calls the real glAccum.
-// - emulated: where the context has none (EGL never offers one; Mesa 25.1 removed OSMesa), glad's
+// - emulated: where the context has none (EGL never offers one; Mesa 25.1 removed OSMesa) or its
+//   colour buffer is sRGB-encoded (Mesa's glAccum then converts to linear and back although
+//   GL_FRAMEBUFFER_SRGB is off: measured with the GLX visuals of Xvfb), glad's
 //   glAccum, glClearAccum and glClear entries point at an emulation with a GL_RGBA32F framebuffer
 //   object of the frame's size. Each operation is one quad over the window drawn by a small
 //   shader (shaders/accum_*.frag): GL_ACCUM and GL_LOAD first copy the read buffer into an RGBA8
@@ -24,8 +26,8 @@
 // measurements); glGet of GL_ACCUM_*_BITS and GL_ACCUM_CLEAR_VALUE still reports the context's
 // own (none); the copy of the read buffer needs glPixelTransfer and glPixelMap at their defaults.
 // It brackets what it touches: framebuffer and pixel-buffer bindings, the program, texture unit
-// 0's 2D binding and the active unit by hand, the rest with glPushAttrib(ENABLE | COLOR_BUFFER |
-// VIEWPORT | POLYGON) and glPushClientAttrib(CLIENT_PIXEL_STORE).
+// 0's 2D binding and the active unit by hand, the rest with toolkit/saved_state.h (ENABLE,
+// COLOR_BUFFER, VIEWPORT, POLYGON and CLIENT_PIXEL_STORE attributes, the matrices).
 //
 // Lifetime: a demo owns one AccumBuffer and calls use(frame) at the start of every draw() that
 // accumulates. Its destructor frees the emulation's GL objects and gives glad its entries back, so
@@ -63,13 +65,14 @@ class AccumBuffer {
 
   // Points glad's entries at the path frame.params' accum asks for in the current context (again
   // after a reload of glad). Throws RuntimeError for accum=native in a context without an
-  // accumulation buffer, or when the emulation's shaders, framebuffer object or float texture
-  // cannot be had.
+  // accumulation buffer or with an sRGB colour buffer, or when the emulation's shaders,
+  // framebuffer object or float texture cannot be had.
   void use(const Frame& frame);
   Path path() const { return path_; }
   // Bits per channel: the context's (16 on Mesa) or 32 for the emulation's float32; 0 before use().
   int bits() const { return bits_; }
-  // accum_native (1 or 0) and accum_bits, for a demo's metrics.
+  // accum_native (1 or 0), accum_bits, and the context's own accumulation bits and sRGB encoding
+  // (accum_context_bits, accum_context_srgb), for a demo's metrics.
   Metrics metrics() const;
 
  private:
@@ -77,6 +80,8 @@ class AccumBuffer {
 
   Path path_ = Path::none;
   int bits_ = 0;
+  int context_bits_ = 0;
+  bool srgb_ = false;  // the context's colour buffer is sRGB-encoded
   std::unique_ptr<Emulation> emulation_;
 };
 

@@ -215,10 +215,11 @@ TEST_P(Accum, OneToTenTwentyFourPassesOfOneOverN) {
     for (int i = 0; i < n; ++i) glAccum(GL_ACCUM, 1.0f / float(n));
     glAccum(GL_RETURN, 1.0f);
     const Image image = read_frame(kWidth, kHeight);
+    int worst_here = 0;
     for (int c = 0; c < 3; ++c) {
       for (int k = 0; k < kWidth; ++k) {
         const int colour = ramp(c, k), got = image.pixel(k, 0)[c];
-        worst = std::max(worst, std::abs(got - colour));
+        worst_here = std::max(worst_here, std::abs(got - colour));
         if (native()) {
           model::Mesa16 m{.acc = 0, .colour = model::colour_of(colour)};
           for (int i = 0; i < n; ++i) m.apply(GL_ACCUM, 1.0f / float(n));
@@ -230,6 +231,8 @@ TEST_P(Accum, OneToTenTwentyFourPassesOfOneOverN) {
         }
       }
     }
+    RecordProperty("worst_lsb_at_" + std::to_string(n) + "_passes", worst_here);
+    worst = std::max(worst, worst_here);
   }
   RecordProperty("worst_lsb_at_up_to_1024_passes", worst);
   if (native()) {
