@@ -15,5 +15,6 @@ cglab_add_demo(light_sources)
 cglab_add_demo(materials)
 cglab_add_demo(shading)
 cglab_add_demo(accum_ops)
+cglab_add_demo(accum_aa)
 
 cglab_write_demo_list()

@@ -53,12 +53,12 @@ struct Layout {
     label_width = width / 4;
     const int top = height - margin - 3 * (font + font / 2);
     const int bottom = margin + 2 * (font + font / 2);
-    row_height = (top - bottom) / 3;
+    row_height = std::max(2, (top - bottom) / 3);  // a frame too small for the labels still gets patches
     rows_bottom = bottom;
     const int gap = std::max(2, width / 80);
-    patch_width = (width - margin - label_width - (kPatches - 1) * gap) / kPatches;
+    patch_width = std::max(1, (width - margin - label_width - (kPatches - 1) * gap) / kPatches);
     patch_step = patch_width + gap;
-    patch_height = row_height - gap;
+    patch_height = std::max(1, row_height - gap);
   }
   // Patch `col` of `row`, rows counted from the top.
   Box cell(int row, int col) const {
