@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SUITE = $(BUILD)/bin/cglab_suite --bin $(BUILD)/bin --demos $(BUILD)/demos.txt --golden golden
 
-.PHONY: all deps configure build test gallery golden bench format clean
+.PHONY: all deps configure build test gallery golden bench exercises format clean
 
 all: build
 
@@ -32,6 +32,10 @@ golden: build
 # `make bench DEMO=name` benches one demo (no process-cost rows); SIZE=WxH another frame size.
 bench: build
 	$(SUITE) --out out/bench bench --bare-osmesa $(BUILD)/bin/bare_osmesa --plots tools/plots $(if $(DEMO),--only $(DEMO)) $(if $(SIZE),--size $(SIZE))
+
+# docs/exercises.md from docs/exercises.md.in, the numbers from the demos' --json (commit the page).
+exercises: build
+	$(SUITE) --out out/exercises exercises --template docs/exercises.md.in --page docs/exercises.md
 
 format:
 	git ls-files -z '*.cpp' '*.h' '*.c' | xargs -0 clang-format -i

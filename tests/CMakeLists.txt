@@ -29,6 +29,8 @@ cglab_test_folder(app unit)
 cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(accum unit)
+cglab_test_folder(tools unit)
+target_link_libraries(tools_tests PRIVATE cglab_exercise_page)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 
@@ -61,6 +63,11 @@ endforeach()
 add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
          --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
 set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
+
+# docs/exercises.md is what its template gives with the demos as built (`make exercises` rewrites it).
+add_test(NAME docs.exercises COMMAND cglab_suite ${golden_args} exercises --template ${PROJECT_SOURCE_DIR}/docs/exercises.md.in
+         --page ${PROJECT_SOURCE_DIR}/docs/exercises.md --check)
+set_tests_properties(docs.exercises PROPERTIES LABELS docs TIMEOUT 300)
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
 find_program(XVFB_RUN xvfb-run)

@@ -8,6 +8,9 @@
 //            cost of a render process against a bare OSMesa program into <out>/process.csv (the
 //            programs take turns run by run). --only DEMO benches one demo and skips the process cost;
 //            --size WxH benches at another size than the goldens' (the process cost stays at theirs).
+//   exercises: docs/exercises.md from its template (tools/exercise_page.h), the numbers from the
+//            demos' --json on the golden backend at the golden size; --check compares instead of
+//            writing and exits 1 when the committed page is stale.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -21,6 +24,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "exercise_page.h"
 #include "suite.h"
 
 namespace cglab::suite {
@@ -283,6 +287,54 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
   return 0;
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw RuntimeError("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// With check_only the fresh page goes to <out>/exercises.md for a diff.
+int exercises(const Paths& paths, const std::string& template_path, const std::string& page_path, bool check_only,
+              const std::string& out) {
+  const std::string docs = std::filesystem::path(template_path).parent_path().string();
+  const std::string backend = golden_backend(paths);
+  ExerciseSources sources;
+  sources.demos = [&] { return demos(paths); };
+  sources.read_doc = [&](const std::string& file) -> std::optional<std::string> {
+    const std::string path = docs + "/" + file;
+    if (!std::filesystem::is_regular_file(path)) return std::nullopt;
+    return read_text(path);
+  };
+  sources.render = [&](const std::string& demo, const std::string& variant) {
+    const auto known = demos(paths);
+    if (std::find(known.begin(), known.end(), demo) == known.end()) throw RuntimeError("no demo " + demo + " is built");
+    const std::string size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
+    std::vector<std::string> argv = {paths.bin_dir + "/" + demo, "--backend", backend, "--size", size, "--json"};
+    if (!variant.empty()) argv.insert(argv.end(), {"--variant", variant});
+    const ProcessResult r = run_process(argv);
+    if (r.exit_code != 0) throw RuntimeError(demo + " --variant " + variant + ": " + r.err.substr(0, r.err.find('\n')));
+    std::cerr << "[" << demo << "/" << (variant.empty() ? "(first)" : variant) << "]\n";
+    return nlohmann::json::parse(r.out);
+  };
+  const std::string page = expand_exercise_page(read_text(template_path), sources);
+  if (!check_only) {
+    write_text_atomic(page_path, page);
+    std::cout << "wrote " << page_path << "\n";
+    return 0;
+  }
+  if (std::filesystem::exists(page_path) && read_text(page_path) == page) {
+    std::cout << page_path << " is what " << template_path << " gives now\n";
+    return 0;
+  }
+  make_folders(out);
+  write_text_atomic(out + "/exercises.md", page);
+  std::cerr << "cglab_suite: " << page_path << " differs from a fresh generation (" << out
+            << "/exercises.md): run `make exercises` and commit the page\n";
+  return 1;
+}
+
 }  // namespace
 
 }  // namespace cglab::suite
@@ -310,6 +362,12 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--plots", plots, "folder of gnuplot scripts <demo>.gp (tools/plots)");
   bench_cmd->add_option("--only", only, "bench this demo only");
   bench_cmd->add_option("--size", bench_size, "WxH of the demos' --bench (default the goldens' 256x256)");
+  std::string exercise_template, exercise_page;
+  bool exercise_check = false;
+  auto* exercises_cmd = app.add_subcommand("exercises", "docs/exercises.md from its template");
+  exercises_cmd->add_option("--template", exercise_template, "the template (docs/exercises.md.in)")->required();
+  exercises_cmd->add_option("--page", exercise_page, "the page (docs/exercises.md)")->required();
+  exercises_cmd->add_flag("--check", exercise_check, "compare with the page instead of writing it");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -320,6 +378,7 @@ int main(int argc, char** argv) {
   try {
     if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, out);
     if (bench_cmd->parsed()) return bench(paths, bare, plots, only, bench_size, out, runs);
+    if (exercises_cmd->parsed()) return exercises(paths, exercise_template, exercise_page, exercise_check, out);
     return golden(paths, out);
   } catch (const cglab::UsageError& e) {
     std::cerr << "cglab_suite: usage: " << e.what() << "\n";

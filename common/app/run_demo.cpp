@@ -189,7 +189,9 @@ class Program {
     nlohmann::json j;
     j["demo"] = info_.name;
     j["section"] = info_.section;
+    j["summary"] = info_.summary;
     j["variant"] = info_.variants[variant_].name;
+    j["variant_meaning"] = info_.variants[variant_].meaning;
     j["backend"] = backend_;
     j["GL_RENDERER"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     j["GL_VERSION"] = reinterpret_cast<const char*>(glGetString(GL_VERSION));
