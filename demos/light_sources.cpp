@@ -9,6 +9,8 @@
 //    GL_SPOT_EXPONENT t, "Fokussierung mit Exponent t"), and 0 outside GL_SPOT_CUTOFF (degrees;
 //    GL accepts 0..90 and 180, which means no spot):
 //        I = I_a k_a + I_in (l_N . -l)^t (k_d (l.N) + k_s (r.a)^S)
+//    Its axis passes through the middle sphere's centre; the cone's edge crosses the outer
+//    spheres and the wall behind them.
 // spot_gouraud shows the lecture's "Probleme bei Spotlights: Ausfransen der Raender": lit per
 // vertex on a coarse wall, the cone's edge follows the mesh.
 #include "core/errors.h"
@@ -42,8 +44,9 @@ class LightSources final : public cglab::LitDemo {
                                    "point/spot: position (eye coordinates); directional: direction"),
                  ParamSpec::number("light_y", 0.6, -3, 3, "position or direction, y"),
                  ParamSpec::number("light_z", -3, -5.9, 3, "position or direction, z (the wall is at z = -6)"),
-                 ParamSpec::number("spot_x", 0.05, -1, 1, "GL_SPOT_DIRECTION l_N: where on the wall the spot aims, x"),
-                 ParamSpec::number("spot_y", -0.55, -1, 1, "where on the wall the spot aims, y"),
+                 ParamSpec::number("spot_x", 0, -1, 1,
+                                   "GL_SPOT_DIRECTION l_N: the axis meets z = -5 at x = spot_x * aspect"),
+                 ParamSpec::number("spot_y", -0.5, -1, 1, "and at y = spot_y; (0, -0.5) is the middle sphere's centre"),
                  ParamSpec::number("spot_exponent", 2, 0, 128, "t: GL_SPOT_EXPONENT (GL accepts 0..128)"),
                  ParamSpec::number("spot_cutoff", 15, 0, 180, "GL_SPOT_CUTOFF in degrees: 0..90, or 180 for no spot"),
                  ParamSpec::number("shininess", 30, 0, 128, "S of the spheres")},
@@ -76,7 +79,7 @@ class LightSources final : public cglab::LitDemo {
     const GLfloat scene_ambient[4] = {0.08f, 0.08f, 0.08f, 1};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
     if (type == "spot") {
-      const glm::vec3 target(p.num("spot_x") * scene_.aspect(), p.num("spot_y"), cglab::kWallZ);
+      const glm::vec3 target(p.num("spot_x") * scene_.aspect(), p.num("spot_y"), cglab::kSphereZ);
       const glm::vec3 direction = target - xyz;  // l_N; GL normalizes it
       glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, &direction[0]);
       glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, GLfloat(p.num("spot_exponent")));

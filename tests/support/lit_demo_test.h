@@ -27,25 +27,47 @@ inline const std::uint8_t* sphere_pixel(const Image& frame, const OrthoView& vie
   return pixel_at(frame, view, sphere.centre.x + u * sphere.radius, sphere.centre.y + v * sphere.radius);
 }
 
-// Calls visit(pixel) for every pixel whose centre lies within `fraction` of the sphere's radius.
-inline void for_each_sphere_pixel(const Image& frame, const OrthoView& view, const SphereProbe& sphere, double fraction,
-                                  const std::function<void(const std::uint8_t*)>& visit) {
+// Calls visit(x, y, pixel) for every pixel, with the view point of its centre.
+inline void for_each_pixel(const Image& frame, const OrthoView& view,
+                           const std::function<void(double x, double y, const std::uint8_t*)>& visit) {
   for (int py = 0; py < frame.height; ++py) {
     for (int px = 0; px < frame.width; ++px) {
-      const double x = view.left + (px + 0.5) / frame.width * (view.right - view.left);
-      const double y = view.top - (py + 0.5) / frame.height * (view.top - view.bottom);
-      if (std::hypot(x - sphere.centre.x, y - sphere.centre.y) <= fraction * sphere.radius) visit(frame.pixel(px, py));
+      visit(view.left + (px + 0.5) / frame.width * (view.right - view.left),
+            view.top - (py + 0.5) / frame.height * (view.top - view.bottom), frame.pixel(px, py));
     }
   }
 }
 
-// The sphere's brightest pixel (largest channel sum) within 90% of its radius.
-inline std::array<int, 3> brightest_pixel(const Image& frame, const OrthoView& view, const SphereProbe& sphere) {
-  std::array<int, 3> best{0, 0, 0};
-  for_each_sphere_pixel(frame, view, sphere, 0.9, [&](const std::uint8_t* p) {
-    if (p[0] + p[1] + p[2] > best[0] + best[1] + best[2]) best = {p[0], p[1], p[2]};
+// Whether the view point (x, y) lies within `fraction` of the sphere's radius of its centre.
+inline bool on_sphere(const SphereProbe& sphere, double x, double y, double fraction) {
+  return std::hypot(x - sphere.centre.x, y - sphere.centre.y) <= fraction * sphere.radius;
+}
+
+// Calls visit(pixel) for every pixel whose centre lies within `fraction` of the sphere's radius.
+inline void for_each_sphere_pixel(const Image& frame, const OrthoView& view, const SphereProbe& sphere, double fraction,
+                                  const std::function<void(const std::uint8_t*)>& visit) {
+  for_each_pixel(frame, view, [&](double x, double y, const std::uint8_t* p) {
+    if (on_sphere(sphere, x, y, fraction)) visit(p);
+  });
+}
+
+// The sphere's brightest pixel (largest channel sum) within 90% of its radius: its colour and the
+// view point of its centre (the first such pixel, top row first).
+struct BrightestPixel {
+  std::array<int, 3> rgb{0, 0, 0};
+  double x = 0, y = 0;
+};
+inline BrightestPixel brightest(const Image& frame, const OrthoView& view, const SphereProbe& sphere) {
+  BrightestPixel best;
+  for_each_pixel(frame, view, [&](double x, double y, const std::uint8_t* p) {
+    if (on_sphere(sphere, x, y, 0.9) && p[0] + p[1] + p[2] > best.rgb[0] + best.rgb[1] + best.rgb[2]) {
+      best = {{p[0], p[1], p[2]}, x, y};
+    }
   });
   return best;
+}
+inline std::array<int, 3> brightest_pixel(const Image& frame, const OrthoView& view, const SphereProbe& sphere) {
+  return brightest(frame, view, sphere).rgb;
 }
 
 // Light pixels (green > 100) in the band from 0.04 to 0.12 below a sphere, as wide as the sphere:
