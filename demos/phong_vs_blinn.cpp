@@ -10,6 +10,8 @@
 // lighting_model.h), and the frame's Blinn spheres are compared, pixel by pixel, with the Phong
 // reference of the first sphere. --bench sweeps blinn_factor against a Phong render. Both terms need the per-pixel
 // shader: fixed-function GL computes only Blinn's, so this demo always draws per pixel.
+#include <sstream>
+
 #include "core/errors.h"
 #include "lighting/lit_demo.h"
 #include "toolkit/readback.h"
@@ -25,7 +27,8 @@ class PhongVsBlinn final : public cglab::LitDemo {
             .summary = "Phong (r.a)^S, Blinn (h.N)^S with the same S, Blinn with a higher exponent (about 4 S)",
             .variants = {{"three_spheres", "Phong S = 16 | Blinn S = 16 | Blinn S = 64", {}},
                          {"oblique_light",
-                          "light from the side: Blinn's highlight is stretched, no exponent matches exactly",
+                          "light from the side: no exponent matches exactly; Phong's highlight is more elongated "
+                          "than Blinn's",
                           {{"light_x", "-2.5"}, {"light_y", "0.4"}}},
                          {"sharp_highlight", "Phong S = 32 | Blinn S = 32 | Blinn S = 128", {{"shininess", "32"}}}},
             .params = {
@@ -75,9 +78,17 @@ class PhongVsBlinn final : public cglab::LitDemo {
       const auto [term, exponent] = row[i];
       glMaterialf(GL_FRONT, GL_SHININESS, GLfloat(exponent));
       scene_.shading.use(term);
-      scene_.draw_sphere(sphere, {row.size() == 1 ? 0 : (double(i) - 1) * dx, 0, cglab::kSphereZ}, radius);
+      const double x = row.size() == 1 ? 0 : (double(i) - 1) * dx;
+      scene_.draw_sphere(sphere, {x, 0, cglab::kSphereZ}, radius);
+      // The slide's captions; not in the one-sphere views, which the bench compares whole.
+      if (row.size() == 3) {
+        std::ostringstream caption;
+        caption << (term == Term::phong ? "Phong" : "Blinn") << "\nS = " << exponent;
+        scene_.label(caption.str(), x, -radius - 0.03);
+      }
     }
     scene_.shading.end();
+    if (row.size() == 3) scene_.label("Phong: (r·a)^S    Blinn: (h·N)^S", 0, 0.98);
     scene_.end();
   }
 

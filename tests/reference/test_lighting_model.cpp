@@ -276,9 +276,9 @@ TEST(LightingModel, BlinnMatchesPhongWithAboutFourTimesTheExponent) {
   }
 }
 
-// With the light off the view axis the highlight's shape differs too (Phong's is round, Blinn's
-// stretched): the best factor drops below 4 (45 degrees: 3.78, 78 degrees: 3.17 at S = 16) and
-// an error remains that no exponent removes (max 3.3% and 10% of the highlight).
+// With the light off the view axis the highlight's shape differs too (Blinn's is round about h,
+// Phong's wider across the plane of l and a): the best factor drops below 4 (45 degrees: 3.78, 78 degrees: 3.17 at S =
+// 16) and an error remains that no exponent removes (max 3.3% and 10% of the highlight).
 TEST(LightingModel, BlinnLeavesAShapeErrorForObliqueLight) {
   const glm::dvec3 oblique = safe_normalize({1, 0, 1}), grazing = safe_normalize({1, 0, 0.2});
   const ExponentFit at45 = fit_blinn_exponent(16, oblique, 200);
