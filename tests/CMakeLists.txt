@@ -4,7 +4,8 @@
 #   gl/                GL behaviour against the CPU models      (label gl)
 #   demos/             one file per demo, driving its own code  (label demos)
 #   cli/               the demos run as a user runs them        (label cli)
-#   golden/            every variant against its golden image   (labels golden, window)
+#   golden/            every variant against its golden image   (labels golden, window), and the
+#                      state-leak test: every variant after every other in one context (label leak)
 # support/ holds what they share: a GL test context, the demo harness, the lighting test scene.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -37,8 +38,12 @@ cglab_test_folder(demos demos)
 set(CGLAB_TEST_OUT ${CMAKE_BINARY_DIR}/test-out)
 file(MAKE_DIRECTORY ${CGLAB_TEST_OUT})
 
-# The CLI of every demo: bad inputs, listings, JSON, and the lighting demos' metrics.
+# The CLI of every demo: bad inputs, listings, JSON, batches, and the lighting demos' metrics.
+# misreading_demo (bin/, not in the demo list) makes the programming errors a demo can make.
+add_executable(misreading_demo cli/misreading_demo.cpp)
+target_link_libraries(misreading_demo PRIVATE cglab_app)
 cglab_test_folder(cli cli)
+add_dependencies(cli_tests misreading_demo)
 target_link_libraries(cli_tests PRIVATE cglab_process nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                            CGLAB_DEMO_LIST="${CMAKE_BINARY_DIR}/demos.txt"
@@ -68,6 +73,15 @@ set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 add_test(NAME docs.exercises COMMAND cglab_suite ${golden_args} exercises --template ${PROJECT_SOURCE_DIR}/docs/exercises.md.in
          --page ${PROJECT_SOURCE_DIR}/docs/exercises.md --check)
 set_tests_properties(docs.exercises PROPERTIES LABELS docs TIMEOUT 300)
+
+# Every variant after every other variant of its demo in one context is the variant alone, byte
+# for byte. leaky_demo (bin/, not in the demo list) leaves state behind on purpose: the proof that
+# the check catches a leak when the frame runner's state bracket is switched off.
+add_executable(leaky_demo golden/leaky_demo.cpp)
+target_link_libraries(leaky_demo PRIVATE cglab_app)
+add_dependencies(golden_tests leaky_demo)
+add_test(NAME state_leaks COMMAND golden_tests ${golden_args} --state-leaks)
+set_tests_properties(state_leaks PROPERTIES LABELS leak TIMEOUT 600)
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
 find_program(XVFB_RUN xvfb-run)

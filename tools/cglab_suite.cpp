@@ -1,5 +1,5 @@
-// cglab_suite — renders every variant of every demo, each as its own process, and loads
-// OpenImageIO once for all comparisons.
+// cglab_suite — renders every variant of every demo, one process per demo and backend (--batch),
+// and loads OpenImageIO once for all comparisons.
 //   gallery: render on the given backends, compare with the goldens, write index.html, report.json
 //            and a summary table; exit 1 when any image differs.
 //   golden:  render on osmesa (egl without OSMesa) and rewrite only the goldens that are missing or fail (never in CI).
@@ -33,7 +33,8 @@ namespace {
 
 struct Entry {
   std::string demo, variant, backend, png;
-  double render_ms = 0, process_ms = 0;
+  double render_ms = 0;
+  double batch_ms = 0;  // the demo's whole process on this backend
   Check check;
   std::string render_error;
   bool passed() const { return render_error.empty() && check.passed(); }
@@ -45,25 +46,35 @@ std::string status_of(const Entry& e) {
   return e.check.result->passed ? "ok" : "DIFFERS";
 }
 
+// One process per demo and backend renders all its variants (--batch).
 std::vector<Entry> render_all(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out) {
   std::vector<Entry> entries;
   for (const auto& demo : demos(paths)) {
     const auto built = backends(paths, demo);
-    for (const auto& variant : variants(paths, demo)) {
-      for (const auto& backend : wanted) {
-        if (std::find(built.begin(), built.end(), backend) == built.end()) continue;
+    const auto names = variants(paths, demo);
+    for (const auto& backend : wanted) {
+      if (std::find(built.begin(), built.end(), backend) == built.end()) continue;
+      std::vector<RenderJob> jobs;
+      for (const auto& variant : names)
+        jobs.push_back({variant, {}, out + "/" + backend + "/" + demo + "/" + variant + ".png"});
+      Batch batch;
+      std::string batch_error;
+      try {
+        batch = render_batch(paths, demo, backend, jobs);
+      } catch (const RuntimeError& err) {
+        batch_error = err.what();
+      }
+      for (size_t i = 0; i < jobs.size(); ++i) {
         Entry e;
         e.demo = demo;
-        e.variant = variant;
+        e.variant = jobs[i].variant;
         e.backend = backend;
-        e.png = out + "/" + backend + "/" + demo + "/" + variant + ".png";
-        try {
-          const Render r = render(paths, RenderJob{demo, variant, backend, {}, e.png});
-          e.render_ms = r.render_ms;
-          e.process_ms = r.process.wall_ms;
-          e.check = check(paths, demo, variant, e.png);
-        } catch (const RuntimeError& err) {
-          e.render_error = err.what();
+        e.png = jobs[i].out_png;
+        e.batch_ms = batch.wall_ms;
+        e.render_error = batch_error.empty() ? batch.renders[i].error : batch_error;
+        if (e.render_error.empty()) {
+          e.render_ms = batch.renders[i].render_ms;
+          e.check = check(paths, demo, e.variant, e.png);
         }
         entries.push_back(std::move(e));
       }
@@ -122,9 +133,9 @@ void write_html(const std::vector<Entry>& entries, const Paths& paths, const std
 void write_report(const std::vector<Entry>& entries, const std::string& out) {
   nlohmann::json report = nlohmann::json::array();
   for (const auto& e : entries) {
-    nlohmann::json j = {
-        {"demo", e.demo},       {"variant", e.variant},     {"backend", e.backend},       {"status", status_of(e)},
-        {"passed", e.passed()}, {"render_ms", e.render_ms}, {"process_ms", e.process_ms}, {"image", e.png}};
+    nlohmann::json j = {{"demo", e.demo},         {"variant", e.variant}, {"backend", e.backend},
+                        {"status", status_of(e)}, {"passed", e.passed()}, {"render_ms", e.render_ms},
+                        {"batch_ms", e.batch_ms}, {"image", e.png}};
     if (e.check.result) {
       j["max_error_lsb"] = e.check.result->max_error_lsb;
       j["failing_pixels"] = e.check.result->failing_pixels;

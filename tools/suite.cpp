@@ -26,6 +26,25 @@ std::vector<std::string> ask(const Paths& paths, const std::string& demo, const 
   return lines(r.out);
 }
 
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The batch file: one JSON object per job, line k for job k.
+std::string batch_text(const std::vector<RenderJob>& jobs) {
+  std::string text;
+  for (const RenderJob& job : jobs) {
+    nlohmann::json set = nlohmann::json::object();
+    for (const std::string& s : job.settings) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos) throw RuntimeError("setting '" + s + "' is not KEY=VALUE");
+      set[s.substr(0, eq)] = s.substr(eq + 1);
+    }
+    nlohmann::json line = {{"variant", job.variant}, {"set", set}, {"out", job.out_png}};
+    if (job.fresh) line["fresh"] = true;
+    text += line.dump() + "\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<std::string> demos(const Paths& paths) {
@@ -61,45 +80,58 @@ void make_folders(const std::string& path) {
   if (ec) throw RuntimeError("cannot create " + path + ": " + ec.message());
 }
 
-Render render(const Paths& paths, const RenderJob& job) {
-  make_folders(std::filesystem::path(job.out_png).parent_path().string());
-  // What an earlier run left here must not pass for this run's pictures.
-  const std::string stem = job.out_png.substr(0, job.out_png.size() - 4);
-  for (const std::string& stale : {job.out_png, stem + ".golden.png", stem + ".diff.png"})
-    std::filesystem::remove(stale);
+Batch render_batch(const Paths& paths, const std::string& demo, const std::string& backend,
+                   const std::vector<RenderJob>& jobs, const std::vector<std::string>& env) {
+  if (jobs.empty()) return {};
+  for (const RenderJob& job : jobs) {
+    make_folders(std::filesystem::path(job.out_png).parent_path().string());
+    // What an earlier run left here must not pass for this run's pictures.
+    const std::string stem = job.out_png.substr(0, job.out_png.size() - 4);
+    for (const std::string& stale : {job.out_png, stem + ".golden.png", stem + ".diff.png"})
+      std::filesystem::remove(stale);
+  }
+  const std::string file =
+      (std::filesystem::path(jobs.front().out_png).parent_path() / (demo + "." + backend + ".batch")).string();
+  {
+    std::ofstream f(file);
+    f << batch_text(jobs);
+    if (!f) throw RuntimeError("cannot write " + file);
+  }
   const std::string size = std::to_string(kGoldenSize) + "x" + std::to_string(kGoldenSize);
-  std::vector<std::string> argv = {paths.bin_dir + "/" + job.demo,
-                                   "--backend",
-                                   job.backend,
-                                   "--variant",
-                                   job.variant,
-                                   "--size",
-                                   size,
-                                   "--out",
-                                   job.out_png,
-                                   "--json"};
-  if (job.backend == "window") {
+  std::vector<std::string> argv = {paths.bin_dir + "/" + demo, "--backend", backend, "--size", size, "--batch", file};
+  if (backend == "window") {
     argv.push_back("--frames");
     argv.push_back(std::to_string(kWindowFrames));
   }
-  for (const auto& s : job.settings) {
-    argv.push_back("--set");
-    argv.push_back(s);
+  const ProcessResult r = run_process(argv, env);
+  const std::string on = demo + " on " + backend;
+  if (r.exit_code != 0 && r.exit_code != 1) {
+    // Exit 2 is a malformed batch; a signal may have cut it short: the lines printed still count.
+    if (r.exit_code == 2 || r.out.empty())
+      throw RuntimeError(on + " --batch exited " + std::to_string(r.exit_code) + ": " + first_line(r.err));
   }
-  Render r;
-  r.process = run_process(argv);
-  if (r.process.exit_code != 0) {
-    throw RuntimeError(job.demo + "/" + job.variant + " on " + job.backend + " exited " +
-                       std::to_string(r.process.exit_code) + ": " + r.process.err);
+  Batch batch;
+  batch.wall_ms = r.wall_ms;
+  Render missing;  // what a job whose line never came shows
+  missing.error = on + " --batch exited " + std::to_string(r.exit_code) + " before this render: " + first_line(r.err);
+  batch.renders.assign(jobs.size(), missing);
+  for (const std::string& text : lines(r.out)) {
+    try {
+      const auto j = nlohmann::json::parse(text);
+      const int line = j.at("line").get<int>();
+      if (line < 1 || line > int(jobs.size())) throw RuntimeError(on + " --batch printed line " + std::to_string(line));
+      Render& render = batch.renders[line - 1];
+      if (j.contains("error")) {
+        render.error = j["error"].get<std::string>();
+      } else {
+        render = Render{"", j.at("render_ms").get<double>(), j.at("GL_RENDERER").get<std::string>(),
+                        j.at("context").get<int>()};
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw RuntimeError(on + " --batch printed no valid JSON line: " + e.what());
+    }
   }
-  try {
-    const auto info = nlohmann::json::parse(r.process.out);
-    r.render_ms = info.at("render_ms").get<double>();
-    r.renderer = info.at("GL_RENDERER").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    throw RuntimeError(job.demo + " --json printed no valid JSON: " + e.what());
-  }
-  return r;
+  return batch;
 }
 
 Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png) {

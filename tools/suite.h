@@ -1,5 +1,6 @@
 // What the gallery, `make golden`, `make bench` and the golden tests share: the list of demos and
-// their variants, one render as its own process, and the comparison with golden/<demo>/<variant>.png.
+// their variants, the renders of one demo on one backend in one process (--batch), and the
+// comparison with golden/<demo>/<variant>.png.
 #pragma once
 #include <optional>
 #include <string>
@@ -16,16 +17,25 @@ struct Paths {
   std::string golden_dir;  // golden
 };
 
+// One render of a batch: a variant, parameters over its preset, the PNG it writes.
 struct RenderJob {
-  std::string demo, variant, backend;
-  std::vector<std::string> settings;  // KEY=VALUE for --set
+  std::string variant;
+  std::vector<std::string> settings;  // KEY=VALUE
   std::string out_png;
+  bool fresh = false;  // in a new context even where the last render's would do
 };
 
 struct Render {
-  ProcessResult process;
-  double render_ms = 0;  // from the demo's --json
+  std::string error;     // why it did not render; empty when it did
+  double render_ms = 0;  // from its JSON line
   std::string renderer;  // GL_RENDERER
+  int context = 0;       // which of the batch's contexts drew it (1, 2, ...)
+  bool rendered() const { return error.empty(); }
+};
+
+struct Batch {
+  std::vector<Render> renders;  // one per job, in the jobs' order
+  double wall_ms = 0;           // the whole process
 };
 
 struct Check {
@@ -44,8 +54,12 @@ std::vector<std::string> backends(const Paths& paths, const std::string& demo);
 std::string golden_backend(const Paths& paths);
 std::string golden_path(const Paths& paths, const std::string& demo, const std::string& variant);
 
-// Renders at the golden size (a window for kWindowFrames frames). Throws RuntimeError on failure.
-Render render(const Paths& paths, const RenderJob& job);
+// Renders every job of `demo` on `backend` in one process (`--batch`, its file written beside the
+// first job's PNG) at the golden size, a window for kWindowFrames frames each; `env` as for
+// run_process. Removes what an earlier run left at each PNG first. A render that fails carries its
+// error; throws RuntimeError when the process fails as a whole (e.g. a malformed batch).
+Batch render_batch(const Paths& paths, const std::string& demo, const std::string& backend,
+                   const std::vector<RenderJob>& jobs, const std::vector<std::string>& env = {});
 
 // Compares a render with its golden. On failure writes <png>.golden.png and <png>.diff.png beside it.
 Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png);

@@ -4,6 +4,9 @@
 #include <cctype>
 #include <ostream>
 
+#include "app/clock.h"
+#include "app/frame_runner.h"
+#include "backends/backend.h"
 #include "core/errors.h"
 
 namespace cglab {
@@ -19,7 +22,76 @@ bool plain_column_name(const std::string& name) {
   }) && std::find(kFixedColumns.begin(), kFixedColumns.end(), name) == kFixedColumns.end();
 }
 
+class SweepRunner final : public BenchRunner {
+ public:
+  SweepRunner(const Selection& selection, std::string backend, int width, int height, double time, std::ostream& out)
+      : selection_(selection), backend_(backend), width_(width), height_(height), time_(time), csv_(out, backend) {}
+
+  BenchSample measure(const Settings& settings, const FramebufferNeeds* needs) override {
+    ParamValues params = selection_.params();
+    try {
+      apply(params, selection_.demo(), settings);
+    } catch (const UsageError& e) {  // the sweep's settings are the demo's, not the user's
+      throw InternalError("bench settings: " + std::string(e.what()));
+    }
+    const FramebufferNeeds n = needs ? *needs : selection_.needs(params);
+    const std::string where = selection_.where();
+    FrameRunner runner(selection_.new_demo(), params, n,
+                       create_backend(backend_, ContextRequest{width_, height_, n, where}), width_, height_, time_,
+                       where);
+    for (int i = 0; i < 2; ++i) runner.draw(time_);  // warm-up: shader compiles, first-touch allocations
+    glFinish();
+    std::vector<double> ms;
+    const auto begin = Clock::now();
+    while (ms.size() < 5 || (ms.size() < 200 && ms_since(begin) < 300)) {
+      const auto t0 = Clock::now();
+      runner.draw(time_);
+      glFinish();
+      ms.push_back(ms_since(t0));
+    }
+    std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+    return BenchSample{ms[ms.size() / 2], runner.read()};
+  }
+
+  bool backend_offers(const FramebufferNeeds& needs) override {
+    try {
+      const auto backend = create_backend(backend_, ContextRequest{1, 1, needs, selection_.where()});
+      load_gl(*backend, needs);  // throws when the context has fewer bits than asked for
+      return true;
+    } catch (const RuntimeError&) {
+      return false;
+    }
+  }
+
+  void row(const std::string& knob, const std::string& value, const BenchSample& sample, const Image& reference,
+           const Metrics& extra) override {
+    csv_.row(knob, value, sample.ms_per_frame, image_error(sample.image, reference), extra);
+  }
+
+  void finish() { csv_.finish(); }
+
+ private:
+  const Selection& selection_;
+  std::string backend_;
+  int width_, height_;
+  double time_;
+  BenchCsv csv_;
+};
+
 }  // namespace
+
+void run_bench(const Selection& selection, const std::string& backend, int width, int height, double time,
+               std::ostream& out) {
+  SweepRunner runner(selection, backend, width, height, time, out);
+  selection.new_demo()->bench(runner);
+  runner.finish();
+}
+
+void Demo::bench(BenchRunner& runner) {
+  // Without a quality knob the sweep is the current variant's frame time; its error is 0 by definition.
+  const BenchSample sample = runner.measure({});
+  runner.row("variant", "current", sample, sample.image);
+}
 
 void BenchCsv::row(const std::string& knob, const std::string& value, double ms_per_frame, const ImageError& error,
                    const Metrics& extra) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/demo.h"
+#include "app/selection.h"
 
 namespace cglab {
 
@@ -27,5 +28,10 @@ class BenchCsv {
   std::string backend_;
   std::optional<std::vector<std::string>> extra_names_;  // set by the first row
 };
+
+// --bench: runs the demo's bench() over the selection's current variant and parameters, each
+// measure() in a fresh context of `backend` at this size and animation time, and prints the CSV.
+void run_bench(const Selection& selection, const std::string& backend, int width, int height, double time,
+               std::ostream& out);
 
 }  // namespace cglab

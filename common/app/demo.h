@@ -75,11 +75,15 @@ class Demo {
   virtual void validate(const ParamValues&) const {}
   // Window: the swap interval (0 = no VSYNC, 1 = wait for one vertical blank).
   virtual int swap_interval(const ParamValues&) const { return 1; }
-  // Once per context, before the first frame: shaders, display lists.
+  // Once per context, before the first frame: shaders, display lists. GL state set here holds at
+  // the start of every frame.
   virtual void init(const Frame&) {}
-  // One frame. The base has set the viewport and cleared the buffers in use.
+  // One frame. The base has set the viewport and cleared the buffers in use. It saves the GL state
+  // before and restores it after (app/state_bracket.h: attribute and matrix stacks, program,
+  // buffer, framebuffer and texture bindings), so draw() need not undo what it changes: the next
+  // frame, of this variant or another one in the same context, starts from the same state.
   virtual void draw(const Frame& frame) = 0;
-  // Numbers for --json, read from GL after the frame.
+  // Numbers for --json, read from GL after the frame (bracketed the same way).
   virtual Metrics metrics(const Frame&) { return {}; }
   // The quality sweep of --bench. The default times every variant.
   virtual void bench(BenchRunner& runner);
@@ -89,7 +93,7 @@ class Demo {
 
 using DemoFactory = std::function<std::unique_ptr<Demo>()>;
 
-// The whole program: CLI, backend, frame, output. Returns the exit code.
+// The whole program (app/cli.cpp): CLI, backend, frame, output. Returns the exit code.
 int run_demo(int argc, char** argv, const DemoFactory& factory);
 
 }  // namespace cglab

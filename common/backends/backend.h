@@ -27,7 +27,7 @@ class Backend {
   virtual ProcLoader proc_loader() const = 0;
 };
 
-// What the window backend drives: implemented by run_demo, one frame at a time.
+// What the window backend drives: implemented by app/window_session, one frame at a time.
 class WindowSession {
  public:
   virtual ~WindowSession() = default;
@@ -46,6 +46,7 @@ class WindowSession {
 class WindowBackend : public Backend {
  public:
   // Runs the event loop: `frames` frames, or until closed when 0. Starts at animation `time`.
+  // May be called again on the same window (a batch of renders).
   virtual void run(WindowSession& session, int frames, double time) = 0;
 };
 

@@ -163,12 +163,14 @@ class GlfwBackend final : public WindowBackend {
   ProcLoader proc_loader() const override { return glfwGetProcAddress; }
 
   void run(WindowSession& session, int frames, double time) override {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // leave no imgui.ini behind
-    ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    ImGui_ImplOpenGL2_Init();
-    imgui_ready_ = true;
+    if (!imgui_ready_) {  // once per window: a batch runs one window for many renders
+      IMGUI_CHECKVERSION();
+      ImGui::CreateContext();
+      ImGui::GetIO().IniFilename = nullptr;  // leave no imgui.ini behind
+      ImGui_ImplGlfw_InitForOpenGL(window_, true);
+      ImGui_ImplOpenGL2_Init();
+      imgui_ready_ = true;
+    }
     bool panel = frames == 0;  // a counted run is a capture: the frame stays as the golden shows it
     bool paused = false;
     int swap_interval = -1;  // not set yet

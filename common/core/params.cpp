@@ -31,6 +31,18 @@ bool parse_number(const std::string& text, double* out) {
   return true;
 }
 
+// The kinds of parameter the accessors read.
+bool is_number(const ParamSpec& s) { return !s.is_choice; }
+bool is_integer(const ParamSpec& s) { return !s.is_choice && s.integer; }
+bool is_choice(const ParamSpec& s) { return s.is_choice; }
+bool is_toggle(const ParamSpec& s) {  // what ParamSpec::toggle makes: the choices off and on
+  return s.is_choice && s.choices.size() == 2 && s.choices[0].name == "off" && s.choices[1].name == "on";
+}
+std::string kind_of(const ParamSpec& s) {
+  if (s.is_choice) return is_toggle(s) ? "a toggle" : "a choice";
+  return s.integer ? "an integer" : "a number";
+}
+
 std::string choice_list(const std::vector<Choice>& choices) {
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : "|") + c.name;
@@ -104,16 +116,24 @@ void ParamValues::reset() {
   for (const auto& s : *specs_) values_[s.name] = s.default_value;
 }
 
-const ParamSpec& ParamValues::spec(const std::string& name) const {
+const ParamSpec* ParamValues::find(const std::string& name) const {
   for (const auto& s : *specs_) {
-    if (s.name == name) return s;
+    if (s.name == name) return &s;
   }
-  std::string known;
-  for (const auto& s : *specs_) known += (known.empty() ? "" : ", ") + s.name;
-  throw UsageError("unknown parameter '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+  return nullptr;
 }
 
-void ParamValues::set(const std::string& name, const std::string& text) { values_[name] = spec(name).validate(text); }
+std::string ParamValues::declared_names() const {
+  std::string known;
+  for (const auto& s : *specs_) known += (known.empty() ? "" : ", ") + s.name;
+  return known.empty() ? "none" : known;
+}
+
+void ParamValues::set(const std::string& name, const std::string& text) {
+  const ParamSpec* s = find(name);
+  if (!s) throw UsageError("unknown parameter '" + name + "' (known: " + declared_names() + ")");
+  values_[name] = s->validate(text);
+}
 
 std::pair<std::string, std::string> parse_assignment(const std::string& key_equals_value) {
   const auto eq = key_equals_value.find('=');
@@ -123,29 +143,51 @@ std::pair<std::string, std::string> parse_assignment(const std::string& key_equa
   return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
 }
 
+const ParamSpec& ParamValues::declared(const std::string& name, const char* accessor,
+                                       bool (*fits)(const ParamSpec&)) const {
+  const ParamSpec* s = find(name);
+  const std::string call = std::string(accessor) + "(\"" + name + "\")";
+  if (!s) throw InternalError(call + ": the demo declares no such parameter (declared: " + declared_names() + ")");
+  if (!fits(*s)) throw InternalError(call + ": the parameter is " + kind_of(*s));
+  return *s;
+}
+
 double ParamValues::num(const std::string& name) const {
-  spec(name);
+  declared(name, "num", is_number);
   return std::strtod(values_.at(name).c_str(), nullptr);
 }
 
-int ParamValues::integer(const std::string& name) const { return static_cast<int>(std::llround(num(name))); }
+int ParamValues::integer(const std::string& name) const {
+  declared(name, "integer", is_integer);
+  return static_cast<int>(std::llround(std::strtod(values_.at(name).c_str(), nullptr)));
+}
 
 const std::string& ParamValues::text(const std::string& name) const {
-  spec(name);
+  declared(name, "text", [](const ParamSpec&) { return true; });
   return values_.at(name);
 }
 
 int ParamValues::choice_index(const std::string& name) const {
-  const ParamSpec& s = spec(name);
-  const std::string& v = values_.at(name);
+  const ParamSpec& s = declared(name, "choice_index", is_choice);
+  return index_of_value(s);
+}
+
+int ParamValues::choice_value(const std::string& name) const {
+  const ParamSpec& s = declared(name, "choice_value", is_choice);
+  return s.choices[index_of_value(s)].value;
+}
+
+bool ParamValues::on(const std::string& name) const {
+  const ParamSpec& s = declared(name, "on", is_toggle);
+  return s.choices[index_of_value(s)].value != 0;
+}
+
+int ParamValues::index_of_value(const ParamSpec& s) const {
+  const std::string& v = values_.at(s.name);
   for (size_t i = 0; i < s.choices.size(); ++i) {
     if (s.choices[i].name == v) return static_cast<int>(i);
   }
-  throw RuntimeError("parameter " + name + " is not a choice");
+  throw InternalError("parameter " + s.name + " holds '" + v + "', none of its choices");  // set() validates
 }
-
-int ParamValues::choice_value(const std::string& name) const { return spec(name).choices.at(choice_index(name)).value; }
-
-bool ParamValues::on(const std::string& name) const { return choice_value(name) != 0; }
 
 }  // namespace cglab

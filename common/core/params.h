@@ -50,21 +50,31 @@ class ParamValues {
  public:
   explicit ParamValues(const std::vector<ParamSpec>& specs);
 
-  void set(const std::string& name, const std::string& text);  // throws UsageError
+  // A value the user gave (--set, a batch line, the window's panel): throws UsageError for a name
+  // the demo does not declare and for a value its spec rejects.
+  void set(const std::string& name, const std::string& text);
   void reset();
 
-  double num(const std::string& name) const;
-  int integer(const std::string& name) const;
-  bool on(const std::string& name) const;  // a toggle
-  const std::string& text(const std::string& name) const;
-  int choice_value(const std::string& name) const;  // the GL enum of a choice
-  int choice_index(const std::string& name) const;
+  // What the demo's code reads. A name it never declared, or an accessor of another kind than
+  // the parameter's, is the demo's programming error: InternalError, never blamed on the user.
+  double num(const std::string& name) const;               // a number (integral or not)
+  int integer(const std::string& name) const;              // an integral number
+  bool on(const std::string& name) const;                  // a toggle
+  const std::string& text(const std::string& name) const;  // any parameter, as its text
+  int choice_value(const std::string& name) const;         // a choice: the GL enum of its value
+  int choice_index(const std::string& name) const;         // a choice: the index of its value
 
   const std::vector<ParamSpec>& specs() const { return *specs_; }
-  const ParamSpec& spec(const std::string& name) const;
   const std::map<std::string, std::string>& all() const { return values_; }
 
  private:
+  const ParamSpec* find(const std::string& name) const;
+  // The spec the demo's code reads through `accessor`, which reads parameters that `fit`;
+  // throws InternalError.
+  const ParamSpec& declared(const std::string& name, const char* accessor, bool (*fits)(const ParamSpec&)) const;
+  std::string declared_names() const;
+  int index_of_value(const ParamSpec& choice) const;
+
   const std::vector<ParamSpec>* specs_;
   std::map<std::string, std::string> values_;
 };

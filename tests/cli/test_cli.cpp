@@ -191,5 +191,25 @@ TEST(StencilMaskCompare, MatchAndMismatch) {
   EXPECT_TRUE(exists(diff));
 }
 
+// A mistake inside the demo's own code is an internal error (exit 1), not the user's: a parameter
+// draw() never declared, one read as the wrong kind, a preset naming a parameter that does not
+// exist. The same unknown name given with --set stays a usage error (exit 2).
+TEST(InternalErrors, TheDemosMistakesAreNotBlamedOnTheUser) {
+  for (const std::string variant : {"reads_undeclared", "reads_wrong_kind", "broken_preset"}) {
+    const ProcessResult r = run_demo("misreading_demo", {"--headless", "--size", "8x8", "--variant", variant});
+    expect_one_line_failure(r, 1, variant);
+    EXPECT_EQ(r.err.rfind("misreading_demo: internal error: ", 0), 0u) << r.err;
+  }
+  const ProcessResult undeclared =
+      run_demo("misreading_demo", {"--headless", "--size", "8x8", "--variant", "reads_undeclared"});
+  EXPECT_NE(undeclared.err.find("num(\"levle\")"), std::string::npos) << undeclared.err;
+  const ProcessResult correct =
+      run_demo("misreading_demo", {"--headless", "--size", "8x8", "--variant", "reads_correctly"});
+  EXPECT_EQ(correct.exit_code, 0) << correct.err;
+  const ProcessResult user = run_demo("misreading_demo", {"--headless", "--size", "8x8", "--set", "levle=1"});
+  expect_one_line_failure(user, 2, "--set levle=1");
+  EXPECT_NE(user.err.find("usage: unknown parameter 'levle'"), std::string::npos) << user.err;
+}
+
 }  // namespace
 }  // namespace cglab

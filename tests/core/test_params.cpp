@@ -51,6 +51,42 @@ TEST(Params, AcceptsBoundsAndNormalises) {
   EXPECT_EQ(p.text("func"), "less");
 }
 
+// What the demo's own code reads: a name it never declared or an accessor of the wrong kind is
+// its programming error (InternalError), while the same name given by the user is a usage error.
+TEST(Params, TheDemosMistakesAreInternalErrors) {
+  const auto s = specs();
+  ParamValues p(s);
+  EXPECT_THROW(p.set("radus", "0.5"), UsageError);
+  for (const char* misspelled : {"radus", "", "Radius"}) {
+    EXPECT_THROW(p.num(misspelled), InternalError) << misspelled;
+    EXPECT_THROW(p.integer(misspelled), InternalError) << misspelled;
+    EXPECT_THROW(p.on(misspelled), InternalError) << misspelled;
+    EXPECT_THROW(p.text(misspelled), InternalError) << misspelled;
+    EXPECT_THROW(p.choice_value(misspelled), InternalError) << misspelled;
+    EXPECT_THROW(p.choice_index(misspelled), InternalError) << misspelled;
+  }
+  EXPECT_THROW(p.num("func"), InternalError) << "a choice read as a number";
+  EXPECT_THROW(p.integer("radius"), InternalError) << "a fractional number read as an integer";
+  EXPECT_THROW(p.on("func"), InternalError) << "a choice that is not off|on read as a toggle";
+  EXPECT_THROW(p.on("radius"), InternalError);
+  EXPECT_THROW(p.choice_value("ref"), InternalError) << "a number read as a choice";
+  EXPECT_THROW(p.choice_index("radius"), InternalError);
+  try {
+    p.num("radus");
+  } catch (const InternalError& e) {
+    EXPECT_STREQ(e.what(), "num(\"radus\"): the demo declares no such parameter (declared: radius, ref, func, test)");
+  }
+  try {
+    p.on("func");
+  } catch (const InternalError& e) {
+    EXPECT_STREQ(e.what(), "on(\"func\"): the parameter is a choice");
+  }
+  // Every kind still reads as what it is, and as text.
+  EXPECT_DOUBLE_EQ(p.num("ref"), 1);
+  EXPECT_EQ(p.choice_index("test"), 1);
+  EXPECT_EQ(p.text("radius"), "0.5");
+}
+
 TEST(Params, ListingFormat) {
   const auto s = specs();
   EXPECT_EQ(s[0].listing(), "radius\t0.5\t0.1\t1\tsize");

@@ -1,13 +1,17 @@
-// Golden tests: every variant of every demo rendered on one backend (each its own process) and
-// compared with golden/<demo>/<variant>.png through OpenImageIO, loaded once for the whole run.
-// With --wrong-renders, each line of tests/golden/wrong_renders.tsv renders a variant with a changed
-// parameter or a missing GL state, and that render must FAIL its golden: proof that every
-// comparison can fail.
+// Golden tests: every variant of every demo rendered on one backend, one process per demo
+// (--batch), and compared with golden/<demo>/<variant>.png through OpenImageIO, loaded once for the
+// whole run. With --wrong-renders, each line of tests/golden/wrong_renders.tsv renders a variant
+// with a changed parameter or a missing GL state, and that render must FAIL its golden: proof that
+// every comparison can fail. With --state-leaks, every variant of every demo is rendered after
+// every other variant of the same demo in one context and must be, byte for byte, the variant
+// rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
+// this check catches a leak.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/errors.h"
@@ -35,28 +39,69 @@ std::string describe(const Check& c) {
   return s.str();
 }
 
+// A test's body as a function, registered under a name.
+void register_test(const std::string& suite, const std::string& name, std::function<void()> body) {
+  struct T : testing::Test {
+    std::function<void()> body;
+    void TestBody() override { body(); }
+  };
+  testing::RegisterTest(suite.c_str(), test_name(name).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                        [body]() -> testing::Test* {
+                          auto* t = new T;
+                          t->body = body;
+                          return t;
+                        });
+}
+
+// The renders of one demo's batch, made by the first test that needs them and kept for the others.
+struct SharedBatch {
+  std::string demo, backend;
+  std::vector<RenderJob> jobs;
+  std::optional<Batch> batch;
+  std::string error;  // why the batch as a whole failed
+  const Render& render(size_t i) {
+    if (!batch && error.empty()) {
+      try {
+        batch = render_batch(paths, demo, backend, jobs);
+      } catch (const RuntimeError& e) {
+        error = e.what();
+      }
+    }
+    if (!batch) throw RuntimeError(error);
+    return batch->renders.at(i);
+  }
+};
+
+// Renders job `i` of `shared` and checks it against its golden; `expect_pass` or its opposite.
+void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const std::string& variant, bool expect_pass,
+                  const std::string& why) {
+  const Render* r = nullptr;
+  try {
+    r = &shared->render(i);
+  } catch (const RuntimeError& e) {
+    FAIL() << e.what();
+  }
+  ASSERT_TRUE(r->rendered()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << r->error;
+  const std::string& png = shared->jobs[i].out_png;
+  const Check c = check(paths, shared->demo, variant, png);
+  if (expect_pass) {
+    EXPECT_TRUE(c.passed()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << describe(c)
+                            << " (see " << png << ", .golden.png, .diff.png)";
+  } else {
+    ASSERT_TRUE(c.result) << c.problem;
+    EXPECT_FALSE(c.result->passed) << shared->demo << "/" << variant << " with a wrong render (" << why
+                                   << ") still matches its golden: " << describe(c);
+  }
+}
+
 void register_goldens(const std::string& backend) {
   for (const auto& demo : demos(paths)) {
-    for (const auto& variant : variants(paths, demo)) {
-      testing::RegisterTest(("Golden_" + backend).c_str(), test_name(demo + "__" + variant).c_str(), nullptr, nullptr,
-                            __FILE__, __LINE__, [=]() -> testing::Test* {
-                              struct T : testing::Test {
-                                std::string demo, variant, backend;
-                                void TestBody() override {
-                                  const std::string png = out_dir + "/" + backend + "/" + demo + "/" + variant + ".png";
-                                  render(paths, RenderJob{demo, variant, backend, {}, png});
-                                  const Check c = check(paths, demo, variant, png);
-                                  EXPECT_TRUE(c.passed())
-                                      << demo << "/" << variant << " on " << backend << ": " << describe(c) << " (see "
-                                      << png << ", .golden.png, .diff.png)";
-                                }
-                              };
-                              auto* t = new T;
-                              t->demo = demo;
-                              t->variant = variant;
-                              t->backend = backend;
-                              return t;
-                            });
+    auto shared = std::make_shared<SharedBatch>(SharedBatch{demo, backend, {}, {}, {}});
+    for (const auto& variant : variants(paths, demo))
+      shared->jobs.push_back({variant, {}, out_dir + "/" + backend + "/" + demo + "/" + variant + ".png"});
+    for (size_t i = 0; i < shared->jobs.size(); ++i) {
+      const std::string variant = shared->jobs[i].variant;
+      register_test("Golden_" + backend, demo + "__" + variant, [=] { check_render(shared, i, variant, true, ""); });
     }
   }
 }
@@ -64,27 +109,21 @@ void register_goldens(const std::string& backend) {
 // The default tolerance is as tight as the measurements allow (docs/tolerances.md): a frame off by
 // 1 LSB everywhere passes, a single pixel off by 2 LSB fails.
 void register_tolerance_checks() {
-  testing::RegisterTest(
-      "Tolerance", "DefaultAllowsOneLsbAndNoPixelBeyond", nullptr, nullptr, __FILE__, __LINE__, []() -> testing::Test* {
-        struct T : testing::Test {
-          void TestBody() override {
-            const Tolerance t = tolerance_for(paths.golden_dir + "/tolerances.json", "no_such_demo", "no_such_variant");
-            Image golden;
-            golden.width = golden.height = kGoldenSize;
-            golden.rgb.assign(size_t(kGoldenSize) * kGoldenSize * 3, 128);
-            Image off_by_one = golden;
-            for (auto& c : off_by_one.rgb) c = 129;
-            EXPECT_TRUE(compare_images(off_by_one, golden, t).passed);
-            Image one_pixel_off = golden;
-            one_pixel_off.pixel(17, 200)[1] = 130;
-            const CompareResult r = compare_images(one_pixel_off, golden, t);
-            EXPECT_FALSE(r.passed);
-            EXPECT_EQ(r.failing_pixels, 1);
-            EXPECT_EQ(r.max_error_lsb, 2);
-          }
-        };
-        return new T;
-      });
+  register_test("Tolerance", "DefaultAllowsOneLsbAndNoPixelBeyond", [] {
+    const Tolerance t = tolerance_for(paths.golden_dir + "/tolerances.json", "no_such_demo", "no_such_variant");
+    Image golden;
+    golden.width = golden.height = kGoldenSize;
+    golden.rgb.assign(size_t(kGoldenSize) * kGoldenSize * 3, 128);
+    Image off_by_one = golden;
+    for (auto& c : off_by_one.rgb) c = 129;
+    EXPECT_TRUE(compare_images(off_by_one, golden, t).passed);
+    Image one_pixel_off = golden;
+    one_pixel_off.pixel(17, 200)[1] = 130;
+    const CompareResult r = compare_images(one_pixel_off, golden, t);
+    EXPECT_FALSE(r.passed);
+    EXPECT_EQ(r.failing_pixels, 1);
+    EXPECT_EQ(r.max_error_lsb, 2);
+  });
 }
 
 struct WrongRender {
@@ -116,52 +155,121 @@ std::vector<WrongRender> read_wrong_renders(const std::string& file) {
 
 void register_wrong_renders(const std::string& file) {
   const auto cases = read_wrong_renders(file);
-  const std::string backend = golden_backend(paths);  // asked once, not once per case
+  const std::string backend = golden_backend(paths);            // asked once, not once per case
+  std::map<std::string, std::shared_ptr<SharedBatch>> by_demo;  // one process per demo
   int n = 0;
   for (const auto& w : cases) {
-    testing::RegisterTest(
-        "WrongRender", test_name(w.demo + "__" + w.variant + "__" + std::to_string(++n)).c_str(), nullptr, nullptr,
-        __FILE__, __LINE__, [=]() -> testing::Test* {
-          struct T : testing::Test {
-            WrongRender w;
-            int n;
-            std::string backend;
-            void TestBody() override {
-              const std::string png = out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(n) + ".png";
-              render(paths, RenderJob{w.demo, w.variant, backend, w.settings, png});
-              const Check c = check(paths, w.demo, w.variant, png);
-              ASSERT_TRUE(c.result) << c.problem;
-              EXPECT_FALSE(c.result->passed) << w.demo << "/" << w.variant << " with a wrong render (" << w.why
-                                             << ") still matches its golden: " << describe(c);
-            }
-          };
-          auto* t = new T;
-          t->w = w;
-          t->n = n;
-          t->backend = backend;
-          return t;
-        });
+    auto& shared = by_demo[w.demo];
+    if (!shared) shared = std::make_shared<SharedBatch>(SharedBatch{w.demo, backend, {}, {}, {}});
+    const size_t i = shared->jobs.size();
+    shared->jobs.push_back(
+        {w.variant, w.settings, out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(++n) + ".png"});
+    register_test("WrongRender", w.demo + "__" + w.variant + "__" + std::to_string(n),
+                  [=, shared = shared] { check_render(shared, i, w.variant, false, w.why); });
   }
-  // Every variant of every demo has at least one wrong render, and every golden file has a variant.
-  testing::RegisterTest(
-      "WrongRender", "EveryVariantIsCovered", nullptr, nullptr, __FILE__, __LINE__, [=]() -> testing::Test* {
-        struct T : testing::Test {
-          std::vector<WrongRender> cases;
-          void TestBody() override {
-            for (const auto& demo : demos(paths)) {
-              for (const auto& variant : variants(paths, demo)) {
-                const bool covered = std::any_of(cases.begin(), cases.end(), [&](const WrongRender& w) {
-                  return w.demo == demo && w.variant == variant;
-                });
-                EXPECT_TRUE(covered) << demo << "/" << variant << " has no line in tests/golden/wrong_renders.tsv";
-              }
-            }
-          }
-        };
-        auto* t = new T;
-        t->cases = cases;
-        return t;
-      });
+  // Every variant of every demo has at least one wrong render.
+  register_test("WrongRender", "EveryVariantIsCovered", [=] {
+    for (const auto& demo : demos(paths)) {
+      for (const auto& variant : variants(paths, demo)) {
+        const bool covered = std::any_of(cases.begin(), cases.end(),
+                                         [&](const WrongRender& w) { return w.demo == demo && w.variant == variant; });
+        EXPECT_TRUE(covered) << demo << "/" << variant << " has no line in tests/golden/wrong_renders.tsv";
+      }
+    }
+  });
+}
+
+// A walk through n variants in which every ordered pair (a, b), a == b included, follows each
+// other once: an Euler circuit of the complete directed graph with loops (n*n + 1 renders).
+std::vector<int> every_ordered_pair(int n) {
+  std::vector<int> next(n, 0), path = {0}, circuit;
+  while (!path.empty()) {
+    const int v = path.back();
+    if (next[v] < n) {
+      path.push_back(next[v]++);
+    } else {
+      circuit.push_back(v);
+      path.pop_back();
+    }
+  }
+  std::reverse(circuit.begin(), circuit.end());
+  return circuit;
+}
+
+struct LeakReport {
+  int pairs = 0;                   // renders checked after another variant in the same context
+  std::vector<std::string> leaks;  // "b after a: N bytes differ"
+};
+
+// Renders every variant alone (each in a new context), then the walk through every ordered pair in
+// one context per framebuffer configuration, and compares each render that followed another in
+// the same context with the variant alone, byte for byte.
+LeakReport find_leaks(const std::string& demo, const std::string& backend, const std::string& folder,
+                      const std::vector<std::string>& env) {
+  const auto names = variants(paths, demo);
+  const int n = static_cast<int>(names.size());
+  const std::vector<int> walk = every_ordered_pair(n);
+  std::vector<RenderJob> jobs;
+  for (const auto& name : names) jobs.push_back({name, {}, folder + "/alone-" + name + ".png", true});
+  for (size_t k = 0; k < walk.size(); ++k)
+    jobs.push_back({names[walk[k]], {}, folder + "/walk-" + std::to_string(k) + ".png", k == 0});
+  const Batch batch = render_batch(paths, demo, backend, jobs, env);
+  std::vector<Image> alone;
+  for (int i = 0; i < n; ++i) {
+    if (!batch.renders[i].rendered()) throw RuntimeError(demo + "/" + names[i] + ": " + batch.renders[i].error);
+    alone.push_back(read_png(jobs[i].out_png));
+  }
+  LeakReport report;
+  for (size_t k = 1; k < walk.size(); ++k) {
+    const Render &before = batch.renders[n + k - 1], &render = batch.renders[n + k];
+    const std::string pair = names[walk[k]] + " after " + names[walk[k - 1]];
+    if (!render.rendered()) throw RuntimeError(demo + ": " + pair + ": " + render.error);
+    if (!before.rendered() || before.context != render.context) continue;  // another framebuffer: a new context
+    ++report.pairs;
+    const Image image = read_png(jobs[n + k].out_png);
+    const std::vector<std::uint8_t>& expected = alone[walk[k]].rgb;
+    if (image.rgb != expected) {
+      size_t differ = 0;
+      for (size_t b = 0; b < expected.size() && b < image.rgb.size(); ++b) differ += image.rgb[b] != expected[b];
+      report.leaks.push_back(pair + ": " + std::to_string(differ) + " bytes differ (" + jobs[n + k].out_png + ")");
+    }
+  }
+  return report;
+}
+
+std::string listing(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += "\n  " + l;
+  return s;
+}
+
+void register_state_leaks() {
+  const std::string backend = golden_backend(paths);
+  for (const auto& demo : demos(paths)) {
+    register_test("StateLeak", demo, [=] {
+      const LeakReport r = find_leaks(demo, backend, out_dir + "/leaks/" + demo, {});
+      EXPECT_GT(r.pairs, 0) << demo << ": no two renders shared a context";
+      EXPECT_TRUE(r.leaks.empty()) << demo << ": " << r.leaks.size() << " of " << r.pairs
+                                   << " renders differ from the variant alone:" << listing(r.leaks);
+    });
+  }
+  // The proof that the check can fail: leaky_demo leaves blending on and the matrix moved. With the
+  // bracket the square is the same after every variant; without it the check must find the leaks.
+  register_test("StateLeak", "TheCheckCatchesALeakWithoutTheBracket", [=] {
+    const LeakReport bracketed = find_leaks("leaky_demo", backend, out_dir + "/leaks/leaky_demo", {});
+    EXPECT_EQ(bracketed.pairs, 9);
+    EXPECT_TRUE(bracketed.leaks.empty()) << listing(bracketed.leaks);
+    const LeakReport unbracketed = find_leaks("leaky_demo", backend, out_dir + "/leaks/leaky_demo-unbracketed",
+                                              {"CGLAB_TEST_UNBRACKETED_FRAMES=1"});
+    EXPECT_EQ(unbracketed.pairs, 9);
+    const auto found = [&](const std::string& pair) {
+      return std::any_of(unbracketed.leaks.begin(), unbracketed.leaks.end(),
+                         [&](const std::string& leak) { return leak.rfind(pair + ":", 0) == 0; });
+    };
+    EXPECT_TRUE(found("square after leaves_blending_on")) << listing(unbracketed.leaks);
+    EXPECT_TRUE(found("square after leaves_the_matrix_moved")) << listing(unbracketed.leaks);
+    EXPECT_FALSE(found("leaves_blending_on after square")) << listing(unbracketed.leaks);
+  });
 }
 
 }  // namespace
@@ -171,8 +279,18 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   using namespace cglab::suite;
   std::string backend, wrong_renders;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
+  bool state_leaks = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--state-leaks") {
+      state_leaks = true;
+      continue;
+    }
+    if (i + 1 == argc) {
+      std::cerr << "golden_tests: usage: " << flag << " needs a value\n";
+      return 2;
+    }
+    const std::string value = argv[++i];
     if (flag == "--bin")
       paths.bin_dir = value;
     else if (flag == "--demos")
@@ -191,9 +309,9 @@ int main(int argc, char** argv) {
     }
   }
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
-      (backend.empty() == wrong_renders.empty())) {
-    std::cerr
-        << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders FILE)\n";
+      int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
+    std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
+                 "FILE | --state-leaks)\n";
     return 2;
   }
   try {
@@ -203,6 +321,7 @@ int main(int argc, char** argv) {
       register_wrong_renders(wrong_renders);
       register_tolerance_checks();
     }
+    if (state_leaks) register_state_leaks();
   } catch (const std::exception& e) {
     std::cerr << "golden_tests: error: " << e.what() << "\n";
     return 1;

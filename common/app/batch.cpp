@@ -1,0 +1,121 @@
+#include "app/batch.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace cglab {
+
+namespace {
+
+constexpr off_t kMaxBatchBytes = 16 << 20;
+
+// The whole file; a FIFO or a device is refused before a read could block on it.
+std::string read_regular_file(const std::string& path) {
+  const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw UsageError("--batch " + path + ": " + std::strerror(errno));
+  struct stat st {};
+  std::string text;
+  std::string problem;
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    problem = "not a regular file";
+  } else if (st.st_size > kMaxBatchBytes) {
+    problem = "larger than 16 MiB";
+  } else {
+    text.resize(st.st_size);
+    size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = read(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        problem = n < 0 ? std::strerror(errno) : "shorter than its size";
+        break;
+      }
+      done += n;
+    }
+  }
+  close(fd);
+  if (!problem.empty()) throw UsageError("--batch " + path + ": " + problem);
+  return text;
+}
+
+std::string string_of(const nlohmann::json& value, const std::string& key) {
+  if (!value.is_string()) throw UsageError(key + " must be a string");
+  return value.get<std::string>();
+}
+
+std::string path_of(const nlohmann::json& value, const std::string& key) {
+  std::string path = string_of(value, key);
+  if (path.empty()) throw UsageError(key + ": empty path");
+  return path;
+}
+
+BatchLine parse_line(const nlohmann::json& j) {
+  if (!j.is_object()) throw UsageError("not a JSON object");
+  BatchLine line;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "variant") {
+      line.variant = string_of(value, key);
+    } else if (key == "set") {
+      if (!value.is_object()) throw UsageError("set must be an object of parameter values");
+      for (const auto& [name, v] : value.items()) {
+        if (v.is_string()) {
+          line.settings.emplace_back(name, v.get<std::string>());
+        } else if (v.is_number()) {
+          line.settings.emplace_back(name, v.dump());  // the shortest text that reads back the same number
+        } else {
+          throw UsageError("set." + name + " must be a string or a number");
+        }
+      }
+    } else if (key == "time") {
+      if (!value.is_number()) throw UsageError("time must be a number");
+      line.time = value.get<double>();
+    } else if (key == "size") {
+      line.size = string_of(value, key);
+    } else if (key == "out") {
+      line.out = path_of(value, key);
+    } else if (key == "compare") {
+      line.compare = path_of(value, key);
+    } else if (key == "diff") {
+      line.diff = path_of(value, key);
+    } else if (key == "fresh") {
+      if (!value.is_boolean()) throw UsageError("fresh must be true or false");
+      line.fresh = value.get<bool>();
+    } else {
+      throw UsageError("unknown key '" + key + "' (known: variant, set, time, size, out, compare, diff, fresh)");
+    }
+  }
+  return line;
+}
+
+}  // namespace
+
+std::vector<BatchLine> read_batch(const std::string& path) {
+  std::istringstream text(read_regular_file(path));
+  std::vector<BatchLine> lines;
+  int number = 0;
+  for (std::string line; std::getline(text, line);) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      BatchLine parsed = parse_line(nlohmann::json::parse(line));
+      parsed.number = number;
+      lines.push_back(std::move(parsed));
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError("--batch " + path + " line " + std::to_string(number) + ": not JSON (" + e.what() + ")");
+    } catch (const UsageError& e) {
+      throw UsageError("--batch " + path + " line " + std::to_string(number) + ": " + e.what());
+    }
+  }
+  if (lines.empty()) throw UsageError("--batch " + path + ": no render in it");
+  return lines;
+}
+
+}  // namespace cglab
