@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SUITE = $(BUILD)/bin/cglab_suite --bin $(BUILD)/bin --demos $(BUILD)/demos.txt --golden golden
 
-.PHONY: all deps configure build test gallery golden bench exercises format clean
+.PHONY: all deps configure build test gallery golden bench bench-suite exercises format clean
 
 all: build
 
@@ -36,6 +36,11 @@ bench: build
 # docs/exercises.md from docs/exercises.md.in, the numbers from the demos' --json (commit the page).
 exercises: build
 	$(SUITE) --out out/exercises exercises --template docs/exercises.md.in --page docs/exercises.md
+
+# The golden suite's wall time before and after --batch, against one bare OSMesa process per render
+# (docs/benchmarks.md).
+bench-suite: build
+	sh tools/time_golden_suite.sh $(BUILD) 2
 
 format:
 	git ls-files -z '*.cpp' '*.h' '*.c' | xargs -0 clang-format -i

@@ -4,12 +4,6 @@ namespace cglab {
 
 namespace {
 
-GLint get_integer(GLenum name) {
-  GLint value = 0;
-  glGetIntegerv(name, &value);
-  return value;
-}
-
 struct Target {
   GLenum target, binding;  // e.g. GL_TEXTURE_2D and GL_TEXTURE_BINDING_2D
   bool available;          // in this context's GL version
@@ -33,52 +27,48 @@ std::vector<Target> buffer_targets() {
 
 // Pops the matrix stack of the current matrix mode down to `depth`.
 void pop_matrices_to(GLenum depth_query, GLint depth) {
-  for (GLint d = get_integer(depth_query); d > depth; --d) glPopMatrix();
+  for (GLint d = gl_integer(depth_query); d > depth; --d) glPopMatrix();
 }
 
 }  // namespace
 
 GlStateBracket::GlStateBracket(bool active) : active_(active) {
   if (!active_) return;
-  if (GLAD_GL_VERSION_2_0) program_ = get_integer(GL_CURRENT_PROGRAM);
-  if (GLAD_GL_VERSION_3_0) vertex_array_ = get_integer(GL_VERTEX_ARRAY_BINDING);
+  if (GLAD_GL_VERSION_2_0) program_ = gl_integer(GL_CURRENT_PROGRAM);
+  if (GLAD_GL_VERSION_3_0) vertex_array_ = gl_integer(GL_VERTEX_ARRAY_BINDING);
   for (const Target& b : buffer_targets()) {
-    if (b.available) buffers_.push_back({b.target, b.binding, get_integer(b.binding)});
+    if (b.available) buffers_.push_back({b.target, b.binding, gl_integer(b.binding)});
   }
   if (GLAD_GL_VERSION_3_0) {
-    draw_framebuffer_ = get_integer(GL_DRAW_FRAMEBUFFER_BINDING);
-    read_framebuffer_ = get_integer(GL_READ_FRAMEBUFFER_BINDING);
-    renderbuffer_ = get_integer(GL_RENDERBUFFER_BINDING);
+    draw_framebuffer_ = gl_integer(GL_DRAW_FRAMEBUFFER_BINDING);
+    read_framebuffer_ = gl_integer(GL_READ_FRAMEBUFFER_BINDING);
+    renderbuffer_ = gl_integer(GL_RENDERBUFFER_BINDING);
   }
-  active_texture_ = get_integer(GL_ACTIVE_TEXTURE);
-  client_active_texture_ = get_integer(GL_CLIENT_ACTIVE_TEXTURE);
+  active_texture_ = gl_integer(GL_ACTIVE_TEXTURE);
+  client_active_texture_ = gl_integer(GL_CLIENT_ACTIVE_TEXTURE);
   const GLint units =
-      GLAD_GL_VERSION_2_0 ? get_integer(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) : get_integer(GL_MAX_TEXTURE_UNITS);
+      GLAD_GL_VERSION_2_0 ? gl_integer(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) : gl_integer(GL_MAX_TEXTURE_UNITS);
   const std::vector<Target> targets = texture_targets();
   unit_textures_.resize(units);
   for (GLint u = 0; u < units; ++u) {
     glActiveTexture(GL_TEXTURE0 + u);
     for (const Target& t : targets) {
-      if (t.available) unit_textures_[u].push_back({t.target, t.binding, get_integer(t.binding)});
+      if (t.available) unit_textures_[u].push_back({t.target, t.binding, gl_integer(t.binding)});
     }
   }
   glActiveTexture(active_texture_);
 
-  attrib_depth_ = get_integer(GL_ATTRIB_STACK_DEPTH);
-  client_attrib_depth_ = get_integer(GL_CLIENT_ATTRIB_STACK_DEPTH);
-  glPushAttrib(GL_ALL_ATTRIB_BITS);  // also the matrix mode and the active texture unit
-  glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
-  glMatrixMode(GL_PROJECTION);
-  matrix_depths_.push_back(get_integer(GL_PROJECTION_STACK_DEPTH));
-  glPushMatrix();
-  glMatrixMode(GL_MODELVIEW);
-  matrix_depths_.push_back(get_integer(GL_MODELVIEW_STACK_DEPTH));
-  glPushMatrix();
-  texture_matrix_units_ = get_integer(GL_MAX_TEXTURE_COORDS);
+  attrib_depth_ = gl_integer(GL_ATTRIB_STACK_DEPTH);
+  client_attrib_depth_ = gl_integer(GL_CLIENT_ATTRIB_STACK_DEPTH);
+  matrix_depths_.push_back(gl_integer(GL_PROJECTION_STACK_DEPTH));  // read in any matrix mode
+  matrix_depths_.push_back(gl_integer(GL_MODELVIEW_STACK_DEPTH));
+  // The attribute stacks (also the matrix mode and the active texture unit), projection and modelview.
+  stacks_.emplace(GL_ALL_ATTRIB_BITS, GL_CLIENT_ALL_ATTRIB_BITS);
+  texture_matrix_units_ = gl_integer(GL_MAX_TEXTURE_COORDS);
   glMatrixMode(GL_TEXTURE);
   for (GLint u = 0; u < texture_matrix_units_; ++u) {
     glActiveTexture(GL_TEXTURE0 + u);
-    matrix_depths_.push_back(get_integer(GL_TEXTURE_STACK_DEPTH));
+    matrix_depths_.push_back(gl_integer(GL_TEXTURE_STACK_DEPTH));
     glPushMatrix();
   }
   glActiveTexture(active_texture_);
@@ -92,7 +82,7 @@ GlStateBracket::~GlStateBracket() {
   if (GLAD_GL_VERSION_2_0) glUseProgram(program_);
   if (GLAD_GL_VERSION_3_0) glBindVertexArray(vertex_array_);
   for (const Binding& b : buffers_) {
-    if (get_integer(b.query) != b.name) glBindBuffer(b.target, b.name);
+    if (gl_integer(b.query) != b.name) glBindBuffer(b.target, b.name);
   }
   if (GLAD_GL_VERSION_3_0) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_framebuffer_);
@@ -102,20 +92,22 @@ GlStateBracket::~GlStateBracket() {
   for (size_t u = 0; u < unit_textures_.size(); ++u) {
     glActiveTexture(GL_TEXTURE0 + GLenum(u));
     for (const Binding& t : unit_textures_[u]) {
-      if (get_integer(t.query) != t.name) glBindTexture(t.target, t.name);
+      if (gl_integer(t.query) != t.name) glBindTexture(t.target, t.name);
     }
   }
+  // What the frame pushed and left: popped down to the bracket's own level, which SavedState pops.
   glMatrixMode(GL_PROJECTION);
-  pop_matrices_to(GL_PROJECTION_STACK_DEPTH, matrix_depths_[0]);
+  pop_matrices_to(GL_PROJECTION_STACK_DEPTH, matrix_depths_[0] + 1);
   glMatrixMode(GL_MODELVIEW);
-  pop_matrices_to(GL_MODELVIEW_STACK_DEPTH, matrix_depths_[1]);
+  pop_matrices_to(GL_MODELVIEW_STACK_DEPTH, matrix_depths_[1] + 1);
   glMatrixMode(GL_TEXTURE);
   for (GLint u = 0; u < texture_matrix_units_; ++u) {
     glActiveTexture(GL_TEXTURE0 + u);
     pop_matrices_to(GL_TEXTURE_STACK_DEPTH, matrix_depths_[2 + u]);
   }
-  for (GLint d = get_integer(GL_CLIENT_ATTRIB_STACK_DEPTH); d > client_attrib_depth_; --d) glPopClientAttrib();
-  for (GLint d = get_integer(GL_ATTRIB_STACK_DEPTH); d > attrib_depth_; --d) glPopAttrib();
+  for (GLint d = gl_integer(GL_CLIENT_ATTRIB_STACK_DEPTH); d > client_attrib_depth_ + 1; --d) glPopClientAttrib();
+  for (GLint d = gl_integer(GL_ATTRIB_STACK_DEPTH); d > attrib_depth_ + 1; --d) glPopAttrib();
+  stacks_.reset();
   glActiveTexture(active_texture_);
   glClientActiveTexture(client_active_texture_);
 }

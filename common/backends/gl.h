@@ -12,6 +12,13 @@ namespace cglab {
 // Throws RuntimeError when GL cannot be loaded or a buffer the scene needs is missing or smaller.
 FramebufferGot load_gl(const Backend& backend, const FramebufferNeeds& needs);
 
+// One integer of GL state (glGetIntegerv).
+inline GLint gl_integer(GLenum name) {
+  GLint value = 0;
+  glGetIntegerv(name, &value);
+  return value;
+}
+
 const char* gl_error_name(GLenum error);
 // Throws RuntimeError naming every pending GL error and `where`.
 void check_gl_errors(const std::string& where);

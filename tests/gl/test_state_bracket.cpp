@@ -10,12 +10,6 @@
 namespace cglab {
 namespace {
 
-GLint integer(GLenum name) {
-  GLint v = 0;
-  glGetIntegerv(name, &v);
-  return v;
-}
-
 std::array<GLfloat, 16> matrix(GLenum name) {
   std::array<GLfloat, 16> m{};
   glGetFloatv(name, m.data());
@@ -39,21 +33,21 @@ struct Snapshot {
     s.blend = glIsEnabled(GL_BLEND);
     s.stencil_test = glIsEnabled(GL_STENCIL_TEST);
     s.lighting = glIsEnabled(GL_LIGHTING);
-    s.stencil_func = integer(GL_STENCIL_FUNC);
-    s.blend_src = integer(GL_BLEND_SRC_RGB);
-    s.program = integer(GL_CURRENT_PROGRAM);
-    s.array_buffer = integer(GL_ARRAY_BUFFER_BINDING);
-    s.draw_framebuffer = integer(GL_DRAW_FRAMEBUFFER_BINDING);
-    s.read_framebuffer = integer(GL_READ_FRAMEBUFFER_BINDING);
-    s.renderbuffer = integer(GL_RENDERBUFFER_BINDING);
-    s.active_texture = integer(GL_ACTIVE_TEXTURE);
-    s.client_active_texture = integer(GL_CLIENT_ACTIVE_TEXTURE);
-    s.pack_alignment = integer(GL_PACK_ALIGNMENT);
-    s.matrix_mode = integer(GL_MATRIX_MODE);
-    s.attrib_depth = integer(GL_ATTRIB_STACK_DEPTH);
-    s.client_attrib_depth = integer(GL_CLIENT_ATTRIB_STACK_DEPTH);
-    s.projection_depth = integer(GL_PROJECTION_STACK_DEPTH);
-    s.modelview_depth = integer(GL_MODELVIEW_STACK_DEPTH);
+    s.stencil_func = gl_integer(GL_STENCIL_FUNC);
+    s.blend_src = gl_integer(GL_BLEND_SRC_RGB);
+    s.program = gl_integer(GL_CURRENT_PROGRAM);
+    s.array_buffer = gl_integer(GL_ARRAY_BUFFER_BINDING);
+    s.draw_framebuffer = gl_integer(GL_DRAW_FRAMEBUFFER_BINDING);
+    s.read_framebuffer = gl_integer(GL_READ_FRAMEBUFFER_BINDING);
+    s.renderbuffer = gl_integer(GL_RENDERBUFFER_BINDING);
+    s.active_texture = gl_integer(GL_ACTIVE_TEXTURE);
+    s.client_active_texture = gl_integer(GL_CLIENT_ACTIVE_TEXTURE);
+    s.pack_alignment = gl_integer(GL_PACK_ALIGNMENT);
+    s.matrix_mode = gl_integer(GL_MATRIX_MODE);
+    s.attrib_depth = gl_integer(GL_ATTRIB_STACK_DEPTH);
+    s.client_attrib_depth = gl_integer(GL_CLIENT_ATTRIB_STACK_DEPTH);
+    s.projection_depth = gl_integer(GL_PROJECTION_STACK_DEPTH);
+    s.modelview_depth = gl_integer(GL_MODELVIEW_STACK_DEPTH);
     glGetBooleanv(GL_COLOR_WRITEMASK, s.color_mask);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, s.clear_color);
     glGetIntegerv(GL_VIEWPORT, s.viewport);
@@ -61,13 +55,13 @@ struct Snapshot {
     s.modelview = matrix(GL_MODELVIEW_MATRIX);
     const GLint active = s.active_texture;
     glActiveTexture(GL_TEXTURE0);
-    s.texture_2d_on_unit_0 = integer(GL_TEXTURE_BINDING_2D);
+    s.texture_2d_on_unit_0 = gl_integer(GL_TEXTURE_BINDING_2D);
     glActiveTexture(GL_TEXTURE1);
     s.texture_unit_1 = matrix(GL_TEXTURE_MATRIX);
     glActiveTexture(GL_TEXTURE2);
     s.texture_2d_on_unit_2 = glIsEnabled(GL_TEXTURE_2D);
     glActiveTexture(GL_TEXTURE3);
-    s.texture_on_unit_3 = integer(GL_TEXTURE_BINDING_2D);
+    s.texture_on_unit_3 = gl_integer(GL_TEXTURE_BINDING_2D);
     glActiveTexture(active);
     return s;
   }
@@ -166,6 +160,8 @@ TEST(StateBracket, RestoresWhatTheFrameChangedAndPushed) {
   glBindTexture(GL_TEXTURE_2D, texture);
   glMatrixMode(GL_MODELVIEW);
   glTranslatef(0.5f, 0, 0);
+  glMatrixMode(GL_PROJECTION);  // the bracket must come back to this mode, not to GL_MODELVIEW
+  glActiveTexture(GL_TEXTURE1);
   const Snapshot before = Snapshot::take();
   {
     const GlStateBracket bracket;
