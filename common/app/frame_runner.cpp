@@ -41,7 +41,7 @@ FrameRunner::FrameRunner(std::unique_ptr<Demo> demo, const ParamValues& params, 
   check_gl_errors("after init of " + label_);
 }
 
-void FrameRunner::draw(double time) {
+void FrameRunner::draw(double time, const std::function<void()>& before_restore) {
   frame_.time = time;
   {
     const GlStateBracket saved(bracketed_);
@@ -56,6 +56,7 @@ void FrameRunner::draw(double time) {
     if (needs_.accum_bits) mask |= GL_ACCUM_BUFFER_BIT;
     glClear(mask);
     demo_->draw(frame_);
+    if (before_restore) before_restore();
   }
   check_gl_errors("after a frame of " + label_);
 }

@@ -3,6 +3,7 @@
 // base reads it back. The program, the batch, the window and the tests' demo harness all go through
 // here, so a frame drawn after any other in the same context is the frame drawn alone.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,7 +26,9 @@ class FrameRunner {
   FrameRunner(std::unique_ptr<Demo> demo, const ParamValues& params, const FramebufferNeeds& needs,
               std::unique_ptr<Backend> backend, int width, int height, double time, const std::string& label);
 
-  void draw(double time);                                     // throws RuntimeError on a GL error
+  // Throws RuntimeError on a GL error. `before_restore` runs after the demo's draw(), before the
+  // bracket restores the state: a test reads there the GL state draw() set.
+  void draw(double time, const std::function<void()>& before_restore = {});
   Image read() const;                                         // throws RuntimeError on a GL error
   Metrics metrics();                                          // throws RuntimeError on a GL error
   void relabel(const std::string& label) { label_ = label; }  // demo/variant, after a change of variant

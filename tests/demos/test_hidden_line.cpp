@@ -24,7 +24,7 @@ struct Point {
   double x, y;  // window coordinates, y up
 };
 
-// The corners as GL projects them with the current matrices.
+// The corners as GL projects them with the matrices the demo left set.
 std::array<Point, 8> projected_corners() {
   double modelview[16], projection[16];
   glGetDoublev(GL_MODELVIEW_MATRIX, modelview);
@@ -118,9 +118,9 @@ EdgeCheck check_edges(const cglab::Image& image, const Edges& edges) {
 
 EdgeCheck render_and_check(const std::string& variant, const cglab::Settings& settings = {}) {
   DemoHarness h(std::make_unique<HiddenLineDemo>(), variant, settings, kSize, kSize);
-  const cglab::Image image = h.draw();
-  set_view(h.params(), 1.0);  // the demo's own matrices: the base restores GL state after each frame
-  return check_edges(image, classify_edges(projected_corners()));
+  std::array<Point, 8> corners;
+  const cglab::Image image = h.draw(0, [&] { corners = projected_corners(); });  // the matrices draw() set
+  return check_edges(image, classify_edges(corners));
 }
 
 TEST(HiddenLine, StencilMethodDrawsExactlyTheVisibleEdges) {

@@ -168,17 +168,19 @@ TEST(Shading, TheReferenceUsesTheMatricesAndLightsGLHolds) {
   for (const char* variant : {"gouraud", "spot_ragged", "torus", "saddle"}) {
     DemoHarness h(std::make_unique<ShadingDemo>(), variant, {{"layout", "single"}, {"light_angle", "30"}}, kSize,
                   kSize);
-    h.draw(2.5);
     double modelview[16], projection[16];
-    glGetDoublev(GL_MODELVIEW_MATRIX, modelview);
-    glGetDoublev(GL_PROJECTION_MATRIX, projection);
+    cglab::lighting::LightingState gl;
+    h.draw(2.5, [&] {  // the state draw() set, before the frame runner restores it
+      glGetDoublev(GL_MODELVIEW_MATRIX, modelview);
+      glGetDoublev(GL_PROJECTION_MATRIX, projection);
+      gl = cglab::lighting::read_lighting_state();
+    });
     const glm::dmat4 m = model_matrix(h.params()),
                      pr = projection_matrix(layout_panels(h.params(), kSize, kSize).front().viewport);
     for (int i = 0; i < 16; ++i) {
       EXPECT_NEAR(modelview[i], (&m[0][0])[i], 1e-6) << variant;
       EXPECT_NEAR(projection[i], (&pr[0][0])[i], 1e-6) << variant;
     }
-    const auto gl = cglab::lighting::read_lighting_state();
     const auto ours = lighting_state(h.params(), 2.5);
     EXPECT_NEAR(glm::length(gl.lights[0].position - ours.lights[0].position), 0, 1e-5) << variant;
     EXPECT_NEAR(

@@ -10,6 +10,7 @@
 // (demo.h is already included, so its #pragma once keeps this CGLAB_DEMO.)
 #pragma once
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,8 +41,10 @@ class DemoHarness {
   // Changes one parameter for the next frame, as the window's panel does.
   void set(const std::string& name, const std::string& value) { apply(params_, *demo_, {{name, value}}); }
 
-  Image draw(double time = 0) {
-    runner_->draw(time);
+  // `inspect` runs at the end of the frame, while the GL state is still the one draw() set (the
+  // frame runner restores it after each frame).
+  Image draw(double time = 0, const std::function<void()>& inspect = {}) {
+    runner_->draw(time, inspect);
     return runner_->read();
   }
 
