@@ -43,6 +43,10 @@ const std::array<std::uint8_t, 3> kBackground{0, 0, 0};  // the base's glClearCo
 
 const std::vector<std::string> kMethods{"flat", "gouraud", "phong"};
 
+// The bench's sweep: 8 to 261120 triangles, about 1.5x more cells per step.
+constexpr int kBenchTessellations[] = {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512};
+constexpr int kBenchRounds = 3;
+
 // How each surface is placed: scale and the rotation that shows its shape.
 struct Pose {
   double scale, rot_x, rot_y;
@@ -362,26 +366,39 @@ class Shading final : public cglab::Demo {
     return m;
   }
 
-  // Run time against error: every method at every tessellation, the default scene (the sphere under
-  // the point light, one picture), each frame against the exact picture: inside the silhouette
-  // (rmse_lsb, inside_max_error_lsb) and on it (silhouette_rmse_lsb, silhouette_pixels). The
-  // fixed columns compare the whole picture, background included, with the exact one rounded to
-  // 8 bits.
+  // Run time against error: every method at every tessellation of kBenchTessellations, the default
+  // scene (the sphere under the point light, one picture), its triangles and vertices (flat's three
+  // per triangle, the smooth methods' shared ones), each frame against the exact picture:
+  // inside the silhouette (rmse_lsb, inside_max_error_lsb) and on it (silhouette_rmse_lsb,
+  // silhouette_pixels). The fixed columns compare the whole picture, background included, with the
+  // exact one rounded to 8 bits. The machine is shared: the three methods of a tessellation are
+  // measured one after the other, so that a change of load hits them alike, in kBenchRounds rounds,
+  // and a row keeps its fastest round's median (the one least disturbed by other processes).
   void bench(cglab::BenchRunner& runner) override {
     const cglab::DemoInfo demo = info();  // params refers to its specs
-    cglab::Settings settings;             // every parameter at its default, whatever the variant
-    for (const ParamSpec& spec : demo.params) settings.emplace_back(spec.name, spec.default_value);
+    cglab::Settings defaults;             // every parameter at its default, whatever the variant
+    for (const ParamSpec& spec : demo.params) defaults.emplace_back(spec.name, spec.default_value);
+    const auto settings = [&](const std::string& method, int tessellation) {
+      return with(defaults, {{"method", method}, {"tessellation", std::to_string(tessellation)}});
+    };
+    std::map<std::pair<std::string, int>, cglab::BenchSample> fastest;
+    for (int round = 0; round < kBenchRounds; ++round) {
+      for (int tessellation : kBenchTessellations) {
+        for (const std::string& method : kMethods) {
+          cglab::BenchSample sample = runner.measure(settings(method, tessellation));
+          auto [it, first] = fastest.try_emplace({method, tessellation}, sample);
+          if (!first && sample.ms_per_frame < it->second.ms_per_frame) it->second.ms_per_frame = sample.ms_per_frame;
+        }
+      }
+    }
     ParamValues params(demo.params);
     std::optional<cglab::ExactFrame> exact;
     cglab::Image exact_image;
-    for (const std::string& method : kMethods) {
-      for (int tessellation : {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512}) {
-        cglab::Settings run = settings;
-        run.insert(run.end(), {{"method", method}, {"tessellation", std::to_string(tessellation)}});
-        const cglab::BenchSample sample = runner.measure(run);
-        for (const auto& [name, value] : run) params.set(name, value);
-        const std::vector<Panel> panels = layout_panels(params, sample.image.width, sample.image.height);
-        const Panel& panel = panels.front();
+    for (const std::string& method : kMethods) {  // rows grouped by method: one line each in the plot
+      for (int tessellation : kBenchTessellations) {
+        const cglab::BenchSample& sample = fastest.at({method, tessellation});
+        for (const auto& [name, value] : settings(method, tessellation)) params.set(name, value);
+        const Panel panel = layout_panels(params, sample.image.width, sample.image.height).front();
         if (!exact) {  // the same for every method and tessellation
           frame_width_ = sample.image.width;
           frame_height_ = sample.image.height;
@@ -393,9 +410,11 @@ class Shading final : public cglab::Demo {
         const cglab::ExactError e = cglab::exact_error(sample.image, *exact, panel.viewport, kBackground);
         cglab::Image reference = sample.image;  // the caption below the picture as drawn
         paste(exact_image, panel.viewport, reference);
+        const cglab::Mesh& mesh = arrays(params, method, tessellation);
         runner.row(method, std::to_string(tessellation), sample, reference,
                    {{"tessellation", tessellation},
-                    {"triangles", double(arrays(params, method, tessellation).triangles())},
+                    {"triangles", double(mesh.triangles())},
+                    {"vertices", double(mesh.positions.size() / 3)},  // GL lights each once per frame
                     {"rmse_lsb", e.inside.rms_lsb},
                     {"inside_max_error_lsb", e.inside.max_lsb},
                     {"silhouette_rmse_lsb", e.silhouette.rms_lsb},

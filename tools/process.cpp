@@ -59,7 +59,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::vecto
   auto arg_ptrs = pointers(args), env_ptrs = pointers(environment);
   const auto start = std::chrono::steady_clock::now();
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, arg_ptrs.data(), env_ptrs.data());
+  // posix_spawnp: a program named without a slash (gnuplot) is looked up on PATH.
+  const int spawned = posix_spawnp(&pid, args[0].c_str(), &actions, nullptr, arg_ptrs.data(), env_ptrs.data());
   posix_spawn_file_actions_destroy(&actions);
   close(out_pipe[1]);
   close(err_pipe[1]);

@@ -14,7 +14,7 @@ struct ProcessResult {
 };
 
 // `env` entries "NAME=VALUE" set a variable, "-NAME" removes it; the rest is inherited.
-// Throws RuntimeError when the program cannot be started.
+// argv[0] without a slash is looked up on PATH. Throws RuntimeError when the program cannot be started.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::vector<std::string>& env = {});
 
 }  // namespace cglab

@@ -306,7 +306,7 @@ TEST(Shading, GouraudMissesAHighlightBetweenVertices) {
 TEST(Shading, GouraudsHighlightFlickersAsTheLightMoves) {
   DemoHarness h(std::make_unique<ShadingDemo>(), "flicker_on_vertex", {}, 256, 256);
   int low[2] = {255, 255}, high[2] = {0, 0};
-  for (double time = 0; time <= 6; time += 0.5) {  // 90 degrees of orbit: the highlight moves one vertex on
+  for (double time = 0; time <= 6; time += 0.5) {  // 45 degrees of orbit: the highlight moves one vertex on
     const cglab::Image image = h.draw(time);
     for (int i = 0; i < 2; ++i) {
       const int peak = highlight_peak(image, h, i + 1);
@@ -360,6 +360,90 @@ TEST(Shading, TheSilhouetteIsTheMeshsForEveryMethod) {
                    256);
   fine.draw();
   EXPECT_LT(fine.metric("phong_silhouette_pixels"), pixels / 8) << "a finer mesh, a rounder outline";
+}
+
+// A BenchRunner that renders through the harness: the settings of the coarse tessellations for
+// real, the rest (up to 261120 triangles) as a blank frame, with a made-up time that falls from
+// round to round.
+class HarnessBenchRunner final : public cglab::BenchRunner {
+ public:
+  struct Row {
+    std::string knob, value;
+    double ms_per_frame;
+    cglab::Metrics extra;
+  };
+
+  cglab::BenchSample measure(const cglab::Settings& settings, const cglab::FramebufferNeeds*) override {
+    std::map<std::string, std::string> s;  // a later setting of a name wins, as in apply()
+    for (const auto& [name, value] : settings) s[name] = value;
+    const int round = measured_[s.at("method") + "/" + s.at("tessellation")]++;
+    const double ms = 10.0 - round;
+    if (std::stoi(s.at("tessellation")) > kRendered) {
+      return {ms, cglab::Image{kSize, kSize, std::vector<std::uint8_t>(3 * kSize * kSize)}};
+    }
+    DemoHarness h(std::make_unique<ShadingDemo>(), "flat_fine", settings, kSize,
+                  kSize);  // a variant the bench overrides
+    return {ms, h.draw()};
+  }
+  bool backend_offers(const cglab::FramebufferNeeds&) override { return true; }
+  void row(const std::string& knob, const std::string& value, const cglab::BenchSample& sample, const cglab::Image&,
+           const cglab::Metrics& extra) override {
+    rows.push_back({knob, value, sample.ms_per_frame, extra});
+  }
+
+  static constexpr int kRendered = 16;
+  std::vector<Row> rows;
+  std::map<std::string, int> measured_;
+};
+
+double column(const cglab::Metrics& extra, const std::string& name) {
+  for (const auto& [key, value] : extra) {
+    if (key == name) return value;
+  }
+  throw cglab::RuntimeError("no column " + name);
+}
+
+TEST(Shading, TheBenchMeasuresEverySettingInEveryRoundAndReportsTheMetricsOfItsFrame) {
+  HarnessBenchRunner runner;
+  ShadingDemo().bench(runner);
+  const size_t tessellations = std::size(kBenchTessellations);
+  ASSERT_EQ(runner.rows.size(), kMethods.size() * tessellations);
+  for (const auto& [setting, rounds] : runner.measured_) EXPECT_EQ(rounds, kBenchRounds) << setting;
+  for (size_t i = 0; i < runner.rows.size(); ++i) {
+    const HarnessBenchRunner::Row& row = runner.rows[i];
+    const std::string& method = kMethods[i / tessellations];
+    const int tessellation = kBenchTessellations[i % tessellations];
+    ASSERT_EQ(row.knob, method) << "rows grouped by method";
+    ASSERT_EQ(row.value, std::to_string(tessellation));
+    EXPECT_EQ(row.ms_per_frame, 10.0 - (kBenchRounds - 1)) << "the fastest round";
+    const double triangles = column(row.extra, "triangles"), vertices = column(row.extra, "vertices");
+    if (method == "flat") {
+      EXPECT_EQ(vertices, 3 * triangles) << "a face normal per triangle: no vertex is shared";
+    } else if (tessellation >= 12) {  // coarser: faces more than the 60-degree crease apart split vertices
+      EXPECT_LT(vertices, triangles) << "a closed mesh shares each vertex among about six triangles";
+    }
+    if (tessellation > HarnessBenchRunner::kRendered) continue;
+    // The default scene in one picture: what the single variant of this method shows, measured
+    // by the demo's own metrics.
+    DemoHarness h(std::make_unique<ShadingDemo>(), method,
+                  {{"method", method}, {"tessellation", std::to_string(tessellation)}}, kSize, kSize);
+    h.draw();
+    for (const auto& [bench_column, metric] : {std::pair{"rmse_lsb", "rmse_lsb"},
+                                               {"inside_max_error_lsb", "max_error_lsb"},
+                                               {"silhouette_rmse_lsb", "silhouette_rmse_lsb"},
+                                               {"silhouette_pixels", "silhouette_pixels"},
+                                               {"triangles", "triangles"}}) {
+      EXPECT_NEAR(column(row.extra, bench_column), h.metric(metric), 1e-9) << method << " " << tessellation;
+    }
+  }
+  // The sweep's coarse end: Phong's error below Gouraud's below flat's.
+  const auto rmse = [&](int method, int step) {
+    return column(runner.rows[method * tessellations + step].extra, "rmse_lsb");
+  };
+  for (size_t step = 2; kBenchTessellations[step] <= HarnessBenchRunner::kRendered; ++step) {
+    EXPECT_LT(rmse(2, step), rmse(1, step)) << kBenchTessellations[step];
+    EXPECT_LT(rmse(1, step), rmse(0, step)) << kBenchTessellations[step];
+  }
 }
 
 TEST(Shading, BadValuesAreUsageErrors) {
