@@ -31,7 +31,7 @@ cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(accum unit)
 cglab_test_folder(tools unit)
-target_link_libraries(tools_tests PRIVATE cglab_exercise_page)
+target_link_libraries(tools_tests PRIVATE cglab_exercise_page cglab_process)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 

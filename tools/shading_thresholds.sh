@@ -25,8 +25,8 @@ done
 awk -F, -v thresholds="$thresholds" '
   NR == 1 {
     for (i = 1; i <= NF; ++i) column[$i] = i
-    split("backend knob triangles ms_per_frame rmse_lsb", needed, " ")
-    for (k in needed) if (!(needed[k] in column)) { print "shading_thresholds: the CSV has no column " needed[k] > "/dev/stderr"; failed = 1; exit 1 }
+    n = split("backend knob triangles ms_per_frame rmse_lsb", needed, " ")
+    for (k = 1; k <= n; ++k) if (!(needed[k] in column)) { print "shading_thresholds: the CSV has no column " needed[k] > "/dev/stderr"; failed = 1; exit 1 }
     next
   }
   { backend[$column["backend"]] = 1; rows[NR] = $0 }
