@@ -8,6 +8,7 @@
 #   app        what a demo declares (demo.h), the CLI and the frame path
 #   lighting   the chapter 7 lighting kit: lit scene, probes against the reference, Phong shader
 #   accum      glAccum on every backend (native or emulated), jitter tables, the jittered frustum
+#   aa         scene anti-aliasing: the flat test scene drawn, SSAA, MSAA, the post-rendering filter
 #   compare    golden comparison with OpenImageIO, a module loaded only by --compare
 # The process runner the suite and the tests start demos with is in tools/.
 function(cglab_layer name)
@@ -22,4 +23,5 @@ add_subdirectory(geometry)
 add_subdirectory(app)
 add_subdirectory(lighting)
 add_subdirectory(accum)
+add_subdirectory(aa)
 add_subdirectory(compare)

@@ -16,5 +16,8 @@ cglab_add_demo(materials)
 cglab_add_demo(shading)
 cglab_add_demo(accum_ops)
 cglab_add_demo(accum_aa)
+cglab_add_demo(ssaa)
+cglab_add_demo(msaa)
+cglab_add_demo(post_aa)
 
 cglab_write_demo_list()

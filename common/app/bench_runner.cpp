@@ -50,7 +50,8 @@ class SweepRunner final : public BenchRunner {
       ms.push_back(ms_since(t0));
     }
     std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-    return BenchSample{ms[ms.size() / 2], runner.read()};
+    Image image = runner.read();
+    return BenchSample{ms[ms.size() / 2], std::move(image), runner.metrics()};
   }
 
   bool backend_offers(const FramebufferNeeds& needs) override {

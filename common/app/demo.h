@@ -37,6 +37,7 @@ using Metrics = std::vector<std::pair<std::string, double>>;
 struct BenchSample {
   double ms_per_frame;  // median over the timed frames, glFinish after each
   Image image;          // the last frame
+  Metrics metrics;      // the demo's metrics() after the last frame
 };
 
 // Given to Demo::bench: renders a setting in a fresh context and records CSV rows.
