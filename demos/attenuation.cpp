@@ -9,10 +9,10 @@
 // attenuated. The light's ambient part is attenuated too, the scene's I_a k_a is not.
 //
 // A point light (the small disc) at the left lights a wall and four spheres at growing distances,
-// with the same I_in in every variant, so that only the attenuation differs. eps and the
-// quadratic variant's kq make every factor at most 1 where the light meets a surface (the nearest
-// sphere's near side is 0.56 from the light): attenuation only takes light away, and as the
-// unattenuated picture does not clip to white, no variant does. The picture names the factors GL
+// with the same I_in in every variant, so that only the attenuation differs. For this light, eps
+// and the quadratic variant's kq make every factor at most 1 where it meets a surface (the nearest
+// sphere's near side is 0.56 from it): attenuation only takes light away, and as the unattenuated
+// picture does not clip to white, neither do `lecture` and `quadratic`. The picture names the factors GL
 // gets and writes under each sphere its distance to the light and its factor, both at its centre,
 // as the metrics report them. close_light puts the light just in front of the wall: a bright spot
 // whose size the per-vertex lighting of a coarse wall (shading=gouraud, few slices) misses.

@@ -136,4 +136,25 @@ TEST(Attenuation, PerVertexTheCloseLightsSpotIsLost) {
   EXPECT_GT(brightest_wall_pixel("close_light"), brightest_wall_pixel("close_light_gouraud") + 40);
 }
 
+// The numbers in the variant texts are the parameters the variants draw with.
+TEST(Attenuation, TheVariantTextsNumbersAreTheParameters) {
+  using cglab::testing::contains;
+  using cglab::testing::variant_text;
+  DemoHarness close(std::make_unique<AttenuationDemo>(), "close_light", {}, 32, 32);
+  std::ostringstream gap;
+  gap << "the light " << close.params().num("light_z") - cglab::kWallZ << " in front of the wall";
+  EXPECT_TRUE(contains(variant_text(close, "close_light"), gap.str()));
+  DemoHarness coarse(std::make_unique<AttenuationDemo>(), "close_light_gouraud", {}, 32, 32);
+  const std::string slices = coarse.params().text("slices");
+  EXPECT_TRUE(contains(variant_text(coarse, "close_light_gouraud"), slices + " x " + slices + " quads"));
+  DemoHarness none(std::make_unique<AttenuationDemo>(), "none", {}, 32, 32);
+  none.draw();
+  const cglab::lighting::Light& light = lit_scene(none).spheres().at(0).state.lights[0];
+  std::ostringstream factors;
+  factors << "kc = " << light.constant_attenuation << ", kl = kq = 0";
+  EXPECT_TRUE(contains(variant_text(none, "none"), factors.str()));
+  EXPECT_EQ(light.linear_attenuation, 0);
+  EXPECT_EQ(light.quadratic_attenuation, 0);
+}
+
 }  // namespace

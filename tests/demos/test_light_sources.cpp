@@ -166,4 +166,18 @@ TEST(LightSources, TheSpotExponentWeightsByTheCosinePowerT) {
   EXPECT_GT(checked, 3000);
 }
 
+// The numbers in the variant texts are the parameters the variants draw with.
+TEST(LightSources, TheVariantTextsNumbersAreTheParameters) {
+  using cglab::testing::contains;
+  using cglab::testing::variant_text;
+  DemoHarness spot(std::make_unique<LightSourcesDemo>(), "spot", {}, 32, 32);
+  EXPECT_TRUE(contains(variant_text(spot, "spot"), "cutoff " + spot.params().text("spot_cutoff") + " degrees"));
+  EXPECT_TRUE(contains(variant_text(spot, "spot"), "t = " + spot.params().text("spot_exponent")));
+  DemoHarness focused(std::make_unique<LightSourcesDemo>(), "spot_focused", {}, 32, 32);
+  EXPECT_TRUE(contains(variant_text(focused, "spot_focused"), "t = " + focused.params().text("spot_exponent")));
+  DemoHarness ragged(std::make_unique<LightSourcesDemo>(), "spot_gouraud", {}, 32, 32);
+  const std::string slices = ragged.params().text("slices");
+  EXPECT_TRUE(contains(variant_text(ragged, "spot_gouraud"), slices + " x " + slices + " quads"));
+}
+
 }  // namespace

@@ -95,4 +95,18 @@ TEST(PhongVsBlinn, EverySphereIsLabelled) {
   EXPECT_LE(h.metric("reference_max_error_lsb"), 2);
 }
 
+// The exponents in the variant texts are the ones the spheres are drawn with.
+TEST(PhongVsBlinn, TheVariantTextsExponentsAreTheSpheres) {
+  for (const char* variant : {"three_spheres", "sharp_highlight"}) {
+    DemoHarness h(std::make_unique<PhongVsBlinnDemo>(), variant, {}, 64, 64);
+    h.draw();
+    std::ostringstream text;
+    const auto& spheres = lit_scene(h).spheres();
+    ASSERT_EQ(spheres.size(), 3u);
+    text << "Phong S = " << spheres[0].state.front.shininess << " | Blinn S = " << spheres[1].state.front.shininess
+         << " | Blinn S = " << spheres[2].state.front.shininess;
+    EXPECT_EQ(cglab::testing::variant_text(h, variant), text.str());
+  }
+}
+
 }  // namespace

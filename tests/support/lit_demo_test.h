@@ -6,6 +6,9 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
 
 #include "lighting/lit_demo.h"
 #include "support/demo_harness.h"
@@ -13,6 +16,20 @@
 namespace cglab::testing {
 
 inline const LitScene& lit_scene(const DemoHarness& h) { return dynamic_cast<const LitDemo&>(h.demo()).scene(); }
+
+// The variant's text as info() gives it, for tests that its numbers are the parameters'.
+inline std::string variant_text(const DemoHarness& h, const std::string& variant) {
+  for (const Variant& v : h.demo().info().variants) {
+    if (v.name == variant) return v.meaning;
+  }
+  throw RuntimeError("no variant " + variant);
+}
+
+// Whether `text` contains `part`, for EXPECT_TRUE with both in the message.
+inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
 
 // The pixel whose area contains the view point (x, y).
 inline const std::uint8_t* pixel_at(const Image& frame, const OrthoView& view, double x, double y) {
