@@ -108,11 +108,10 @@ class Msaa final : public cglab::Demo {
     const double polygon_pixels = frames_.polygon_pixels(f.width, f.height);
     char line[200];
     if (samples_ == 1) return "Ohne Anti-Aliasing: 1 Abtastwert pro Pixel";
-    const std::string asked = f.params.integer("samples") == samples_
-                                  ? ""
-                                  : " (" + std::to_string(f.params.integer("samples")) + " verlangt)";
-    std::snprintf(line, sizeof line, "MSAA %d%s%s: %.1f Samples, %.1f Shader pro Pixel", samples_, asked.c_str(),
-                  multisample ? "" : ", GL_MULTISAMPLE aus", double(work.samples_passed()) / polygon_pixels,
+    const std::string asked =
+        f.params.integer("samples") == samples_ ? "" : " (" + std::to_string(f.params.integer("samples")) + " verl.)";
+    std::snprintf(line, sizeof line, "MSAA %d%s%s: %.1f Samples, %.1f Shader/Pixel", samples_, asked.c_str(),
+                  multisample ? "" : " aus", double(work.samples_passed()) / polygon_pixels,
                   double(work.shader_invocations()) / polygon_pixels);
     return line;
   }
