@@ -1,6 +1,6 @@
 # Thin wrapper around CMake and the suite. The two commands a new user needs:
 #   make gallery   render every variant of every demo on osmesa and egl, compare with the goldens,
-#                  write out/gallery/index.html and report.json, print a summary table
+#                  write out/gallery/ (index.html, report.json, exercises.html), print the failures and counts
 #   make test      the same set-up, then ctest (labels unit, cli, golden, window)
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -23,7 +23,7 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 gallery: build
-	$(SUITE) --out out/gallery gallery --backends osmesa,egl
+	$(SUITE) --out out/gallery gallery --backends osmesa,egl --exercises docs/exercises.md
 
 # Rewrites only missing or failing goldens from osmesa renders; review with git diff. Never in CI.
 golden: build

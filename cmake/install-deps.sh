@@ -5,7 +5,7 @@ set -eu
 packages="build-essential cmake pkg-config python3-glad libosmesa6-dev libegl-dev libegl-mesa0
 libgl1-mesa-dri libgl-dev libopengl-dev libglfw3-dev libimgui-dev libglm-dev libpng-dev libopenimageio-dev libcli11-dev
 nlohmann-json3-dev libgtest-dev xvfb xauth clang-format
-libfreetype-dev fonts-dejavu-core gnuplot-nox"
+libfreetype-dev fonts-dejavu-core gnuplot-nox libcmark-gfm-dev libcmark-gfm-extensions-dev chromium"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -6,6 +6,7 @@
 #   cli/               the demos run as a user runs them        (label cli)
 #   golden/            every variant against its golden image   (labels golden, window), and the
 #                      state-leak test: every variant after every other in one context (label leak)
+#   tools/             the suite's pieces (label unit), the gallery in chromium (label gallery)
 # support/ holds what they share: a GL test context, the demo harness, the lighting test scene.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -30,14 +31,16 @@ cglab_test_folder(app unit)
 cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(accum unit)
-cglab_test_folder(tools unit)
-target_link_libraries(tools_tests PRIVATE cglab_exercise_page cglab_process)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 
 set(CGLAB_TEST_OUT ${CMAKE_BINARY_DIR}/test-out)
 file(MAKE_DIRECTORY ${CGLAB_TEST_OUT})
 
+# The suite's own pieces (exercise page, gallery page and report) with made-up demos.
+cglab_test_folder(tools unit)
+target_link_libraries(tools_tests PRIVATE cglab_exercise_page cglab_gallery cglab_process nlohmann_json::nlohmann_json)
+target_compile_definitions(tools_tests PRIVATE CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
 # The CLI of every demo: bad inputs, listings, JSON, batches, and the lighting demos' metrics.
 # misreading_demo (bin/, not in the demo list) makes the programming errors a demo can make.
 add_executable(misreading_demo cli/misreading_demo.cpp)
@@ -82,6 +85,20 @@ target_link_libraries(leaky_demo PRIVATE cglab_app)
 add_dependencies(golden_tests leaky_demo)
 add_test(NAME state_leaks COMMAND golden_tests ${golden_args} --state-leaks)
 set_tests_properties(state_leaks PROPERTIES LABELS leak TIMEOUT 600)
+
+# The gallery in a real headless browser: every image loads, the counts match report.json.
+find_program(CHROMIUM chromium)
+if(CHROMIUM)
+  add_executable(gallery_browser_tests tools/gallery_browser.cpp)
+  target_link_libraries(gallery_browser_tests PRIVATE cglab_process nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(gallery_browser_tests PRIVATE CGLAB_CHROMIUM="${CHROMIUM}"
+    CGLAB_SUITE="$<TARGET_FILE:cglab_suite>" CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    CGLAB_DEMO_LIST="${CMAKE_BINARY_DIR}/demos.txt" CGLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden"
+    CGLAB_EXERCISE_PAGE="${PROJECT_SOURCE_DIR}/docs/exercises.md" CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
+  # One test: the cases share one rendered gallery (a process each would render it again, racing).
+  add_test(NAME gallery.browser COMMAND gallery_browser_tests)
+  set_tests_properties(gallery.browser PROPERTIES LABELS gallery TIMEOUT 300)
+endif()
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
 find_program(XVFB_RUN xvfb-run)

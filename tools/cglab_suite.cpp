@@ -1,7 +1,8 @@
 // cglab_suite — renders every variant of every demo, one process per demo and backend (--batch),
 // and loads OpenImageIO once for all comparisons.
-//   gallery: render on the given backends, compare with the goldens, write index.html, report.json
-//            and a summary table; exit 1 when any image differs.
+//   gallery: render on the given backends, compare with the goldens, write the self-contained
+//            folder of index.html, report.json and exercises.html (tools/gallery.h), "[n/N] demo/variant"
+//            as it goes, the failures and the counts at the end; exit 1 when any image differs.
 //   golden:  render on osmesa (egl without OSMesa) and rewrite only the goldens that are missing or fail (never in CI).
 //   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, plotted into
 //            <out>/<demo>.png by <plots>/<demo>.gp where the demo has such a gnuplot script, and the
@@ -16,15 +17,18 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/errors.h"
 #include "exercise_page.h"
+#include "gallery.h"
 #include "suite.h"
 
 namespace cglab::suite {
@@ -35,6 +39,7 @@ struct Entry {
   std::string demo, variant, backend, png;
   double render_ms = 0;
   double batch_ms = 0;  // the demo's whole process on this backend
+  Render render;        // what the demo said about itself and the context
   Check check;
   std::string render_error;
   bool passed() const { return render_error.empty() && check.passed(); }
@@ -46,36 +51,54 @@ std::string status_of(const Entry& e) {
   return e.check.result->passed ? "ok" : "DIFFERS";
 }
 
-// One process per demo and backend renders all its variants (--batch).
-std::vector<Entry> render_all(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out) {
-  std::vector<Entry> entries;
+// Every variant of the demos in `only` (all where empty) on each wanted backend the demo has, one
+// process per demo and backend (--batch), printing "[n/N] demo/variant backend status" as each
+// render is checked. `diffs`: a difference picture for every comparison, not only the failing ones.
+std::vector<Entry> render_all(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out,
+                              const std::vector<std::string>& only = {}, bool diffs = false) {
+  struct Planned {
+    std::string demo;
+    std::vector<std::string> backends, variants;
+  };
+  std::vector<Planned> plan;
+  size_t total = 0;
   for (const auto& demo : demos(paths)) {
+    if (!only.empty() && std::find(only.begin(), only.end(), demo) == only.end()) continue;
+    Planned p{demo, {}, variants(paths, demo)};
     const auto built = backends(paths, demo);
-    const auto names = variants(paths, demo);
-    for (const auto& backend : wanted) {
-      if (std::find(built.begin(), built.end(), backend) == built.end()) continue;
+    for (const auto& backend : wanted)
+      if (std::find(built.begin(), built.end(), backend) != built.end()) p.backends.push_back(backend);
+    total += p.backends.size() * p.variants.size();
+    plan.push_back(std::move(p));
+  }
+  std::vector<Entry> entries;
+  for (const Planned& p : plan) {
+    for (const auto& backend : p.backends) {
       std::vector<RenderJob> jobs;
-      for (const auto& variant : names)
-        jobs.push_back({variant, {}, out + "/" + backend + "/" + demo + "/" + variant + ".png"});
+      for (const auto& variant : p.variants)
+        jobs.push_back({variant, {}, out + "/" + backend + "/" + p.demo + "/" + variant + ".png"});
       Batch batch;
       std::string batch_error;
       try {
-        batch = render_batch(paths, demo, backend, jobs);
+        batch = render_batch(paths, p.demo, backend, jobs);
       } catch (const RuntimeError& err) {
         batch_error = err.what();
       }
       for (size_t i = 0; i < jobs.size(); ++i) {
         Entry e;
-        e.demo = demo;
+        e.demo = p.demo;
         e.variant = jobs[i].variant;
         e.backend = backend;
         e.png = jobs[i].out_png;
         e.batch_ms = batch.wall_ms;
         e.render_error = batch_error.empty() ? batch.renders[i].error : batch_error;
         if (e.render_error.empty()) {
-          e.render_ms = batch.renders[i].render_ms;
-          e.check = check(paths, demo, e.variant, e.png);
+          e.render = batch.renders[i];
+          e.render_ms = e.render.render_ms;
+          e.check = check(paths, p.demo, e.variant, e.png, diffs);
         }
+        std::cout << "[" << entries.size() + 1 << "/" << total << "] " << e.demo << "/" << e.variant << " " << backend
+                  << " " << status_of(e) << std::endl;
         entries.push_back(std::move(e));
       }
     }
@@ -87,103 +110,84 @@ std::string relative(const std::string& path, const std::string& base) {
   return std::filesystem::relative(path, base).string();
 }
 
-void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream f(temp);
-    f << text;
-    if (!f) throw RuntimeError("cannot write " + path);
-  }
-  std::filesystem::rename(temp, path);
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
 }
 
-void write_html(const std::vector<Entry>& entries, const Paths& paths, const std::string& out) {
-  std::vector<const Entry*> order;
-  for (const auto& e : entries) order.push_back(&e);
-  std::stable_partition(order.begin(), order.end(), [](const Entry* e) { return !e->passed(); });
-  std::ostringstream h;
-  h << "<!doctype html><meta charset=utf-8><title>cglab gallery</title><style>"
-       "body{font-family:sans-serif}td{padding:4px;vertical-align:top}img{width:256px;image-rendering:pixelated}"
-       ".bad{background:#fdd}.ok{background:#efe}</style><h1>cglab gallery</h1><p>Failures first. "
-       "Columns: golden, this render, amplified difference (x32, red = over the tolerance).</p><table>";
-  for (const Entry* e : order) {
-    const std::string golden = golden_path(paths, e->demo, e->variant);
-    const std::string stem = e->png.substr(0, e->png.size() - 4);
-    h << "<tr class=" << (e->passed() ? "ok" : "bad") << "><td><b>" << e->demo << "</b><br>" << e->variant << "<br>"
-      << e->backend << "<br>" << status_of(*e);
-    if (e->check.result) {
-      h << "<br>max " << int(e->check.result->max_error_lsb) << " LSB<br>" << e->check.result->failing_pixels
-        << " px over " << e->check.result->tolerance.threshold_lsb << " LSB<br>" << e->check.result->differing_pixels
-        << " px differ";
-    }
-    h << "<br>render " << std::fixed << std::setprecision(1) << e->render_ms << " ms";
-    if (!e->check.problem.empty()) h << "<br>" << e->check.problem;
-    if (!e->render_error.empty()) h << "<br>" << e->render_error;
-    h << "</td><td><img src=\"" << relative(golden, out) << "\"></td><td><img src=\"" << relative(e->png, out)
-      << "\"></td>";
-    if (!e->passed() && std::filesystem::exists(stem + ".diff.png")) {
-      h << "<td><img src=\"" << relative(stem + ".diff.png", out) << "\"></td>";
-    }
-    h << "</tr>";
+// The checkout's commit as git describes it, "+changes" where files differ from it.
+std::string commit_of_checkout() {
+  try {
+    const ProcessResult r = run_process({"git", "describe", "--always", "--dirty=+changes"});
+    if (r.exit_code == 0) return r.out.substr(0, r.out.find('\n'));
+  } catch (const RuntimeError&) {  // no git: the report says so
   }
-  h << "</table>";
-  write_text_atomic(out + "/index.html", h.str());
+  return "unknown (not a git checkout)";
 }
 
-void write_report(const std::vector<Entry>& entries, const std::string& out) {
-  nlohmann::json report = nlohmann::json::array();
-  for (const auto& e : entries) {
-    nlohmann::json j = {{"demo", e.demo},         {"variant", e.variant}, {"backend", e.backend},
-                        {"status", status_of(e)}, {"passed", e.passed()}, {"render_ms", e.render_ms},
-                        {"batch_ms", e.batch_ms}, {"image", e.png}};
-    if (e.check.result) {
-      j["max_error_lsb"] = e.check.result->max_error_lsb;
-      j["failing_pixels"] = e.check.result->failing_pixels;
-      j["differing_pixels"] = e.check.result->differing_pixels;
-      j["threshold_lsb"] = e.check.result->tolerance.threshold_lsb;
-      j["max_failing_pixels"] = e.check.result->tolerance.max_failing_pixels;
-    }
-    if (!e.check.problem.empty()) j["problem"] = e.check.problem;
-    if (!e.render_error.empty()) j["error"] = e.render_error;
-    report.push_back(j);
-  }
-  write_text_atomic(out + "/report.json", report.dump(1) + "\n");
-}
-
-void print_summary(const std::vector<Entry>& entries, const std::vector<std::string>& wanted) {
-  std::cout << std::left << std::setw(20) << "demo" << std::setw(28) << "variant";
-  for (const auto& b : wanted) std::cout << std::setw(26) << b;
-  std::cout << "\n";
-  for (size_t i = 0; i < entries.size();) {
-    const Entry& first = entries[i];
-    std::cout << std::setw(20) << first.demo << std::setw(28) << first.variant;
-    for (const auto& b : wanted) {
-      std::ostringstream cell;
-      if (i < entries.size() && entries[i].demo == first.demo && entries[i].variant == first.variant &&
-          entries[i].backend == b) {
-        const Entry& e = entries[i++];
-        cell << status_of(e);
-        if (e.check.result) cell << " max " << int(e.check.result->max_error_lsb);
-        cell << " " << std::fixed << std::setprecision(1) << e.render_ms << "ms";
-      } else {
-        cell << "-";
+// The entries as the gallery's rows (one per variant, a render per backend), with the goldens
+// copied into <out>/golden and every path relative to `out`.
+GalleryRun gallery_run(const Paths& paths, const std::vector<Entry>& entries, const std::vector<std::string>& wanted,
+                       const std::string& out) {
+  GalleryRun run{utc_now(), commit_of_checkout(), kGoldenSize, wanted, {}, {}};
+  std::map<std::string, size_t> row_of;  // "demo/variant": the entries come backend by backend
+  for (const Entry& e : entries) {
+    const auto [found, added] = row_of.emplace(e.demo + "/" + e.variant, run.rows.size());
+    if (added) {
+      GalleryRow row;
+      row.demo = e.demo;
+      row.variant = e.variant;
+      const std::string golden = golden_path(paths, e.demo, e.variant);
+      if (std::filesystem::is_regular_file(golden)) {
+        row.golden = "golden/" + e.demo + "/" + e.variant + ".png";
+        make_folders(out + "/golden/" + e.demo);
+        std::filesystem::copy_file(golden, out + "/" + row.golden, std::filesystem::copy_options::overwrite_existing);
       }
-      std::cout << std::setw(26) << cell.str();
+      run.rows.push_back(row);
     }
-    std::cout << "\n";
+    GalleryRow& row = run.rows[found->second];
+    if (e.render_error.empty()) {
+      row.section = e.render.section;
+      row.summary = e.render.summary;
+      row.meaning = e.render.meaning;
+      run.renderers.emplace(e.backend, e.render.renderer);
+    }
+    if (e.check.result) row.tolerance = e.check.result->tolerance;
+    GalleryRender& r = row.renders[e.backend];
+    r.render_ms = e.render_ms;
+    r.compared = e.check.result;
+    r.error = !e.render_error.empty() ? e.render_error : e.check.problem;
+    if (std::filesystem::exists(e.png)) r.png = relative(e.png, out);
+    const std::string diff = e.png.substr(0, e.png.size() - 4) + ".diff.png";
+    if (std::filesystem::exists(diff)) r.diff = relative(diff, out);
   }
-  const long failed = std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return !e.passed(); });
-  std::cout << "gallery: " << entries.size() - failed << " passed, " << failed << " failed\n";
+  return run;
 }
 
-int gallery(const Paths& paths, const std::vector<std::string>& wanted, const std::string& out) {
+int gallery(const Paths& paths, const std::vector<std::string>& wanted, const std::vector<std::string>& only,
+            const std::string& exercise_page, const std::string& out) {
   make_folders(out);
-  const auto entries = render_all(paths, wanted, out);
-  write_html(entries, paths, out);
-  write_report(entries, out);
-  print_summary(entries, wanted);
-  std::cout << "wrote " << out << "/index.html and " << out << "/report.json\n";
-  return std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.passed(); }) ? 0 : 1;
+  const auto entries = render_all(paths, wanted, out, only, true);
+  const GalleryRun run = gallery_run(paths, entries, wanted, out);
+  write_gallery(run, out);
+  if (!exercise_page.empty()) write_exercise_pages(exercise_page, out);
+  for (const Entry& e : entries) {
+    if (e.passed()) continue;
+    std::cout << "FAILED " << e.demo << "/" << e.variant << " on " << e.backend << ": " << status_of(e);
+    if (e.check.result) {
+      std::cout << ", " << e.check.result->failing_pixels << " px over " << e.check.result->tolerance.threshold_lsb
+                << " LSB, max " << int(e.check.result->max_error_lsb) << " LSB";
+    }
+    const std::string why = !e.render_error.empty() ? e.render_error : e.check.problem;
+    std::cout << (why.empty() ? "" : ", " + why) << "\n";
+  }
+  const GalleryCounts c = count(run);
+  std::cout << "gallery: " << c.passed << " passed, " << c.failed << " failed (variants; renders: " << c.renders_passed
+            << " passed, " << c.renders_failed << " failed)\nwrote " << out << "/index.html and " << out
+            << "/report.json\n";
+  return c.failed == 0 ? 0 : 1;
 }
 
 int golden(const Paths& paths, const std::string& out) {
@@ -298,14 +302,6 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
   return 0;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RuntimeError("cannot read " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // With check_only the fresh page goes to <out>/exercises.md for a diff.
 int exercises(const Paths& paths, const std::string& template_path, const std::string& page_path, bool check_only,
               const std::string& out) {
@@ -363,6 +359,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> backends_wanted = {"osmesa", "egl"};
   auto* gallery_cmd = app.add_subcommand("gallery", "render, compare, write index.html and report.json");
   gallery_cmd->add_option("--backends", backends_wanted, "backends to render on")->delimiter(',');
+  std::vector<std::string> gallery_only;
+  std::string gallery_exercises;
+  gallery_cmd->add_option("--only", gallery_only, "these demos only (DEMO,DEMO)")->delimiter(',');
+  gallery_cmd->add_option("--exercises", gallery_exercises, "the exercise page to convert (docs/exercises.md)");
   app.add_subcommand("golden", "rewrite only failing or missing goldens (osmesa renders)");
   std::string bare;
   int runs = 21;
@@ -387,7 +387,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, out);
+    if (gallery_cmd->parsed()) return gallery(paths, backends_wanted, gallery_only, gallery_exercises, out);
     if (bench_cmd->parsed()) return bench(paths, bare, plots, only, bench_size, out, runs);
     if (exercises_cmd->parsed()) return exercises(paths, exercise_template, exercise_page, exercise_check, out);
     return golden(paths, out);

@@ -70,15 +70,16 @@ class Expander {
     }
     if (name == "pictures") {
       if (w.empty()) throw RuntimeError("pictures takes DEMO/VARIANT ...");
-      std::string table = "| golden | what it shows |\n|---|---|\n";
+      // Side by side: the goldens in the header row, each variant's text under its picture.
+      std::string images = "|", rule = "|", texts = "|";
       for (const auto& word : w) {
         const auto [demo, variant] = demo_variant(word);
         const nlohmann::json& j = render(demo, variant);
-        table += "| ![" + word + "](../golden/" + word + ".png) | `" + word +
-                 "`: " + cell(j.value("variant_meaning", "")) + " |\n";
+        images += " ![" + word + "](../golden/" + word + ".png) |";
+        rule += "---|";
+        texts += " `" + word + "`: " + cell(j.value("variant_meaning", "")) + " |";
       }
-      table.pop_back();
-      return table;
+      return images + "\n" + rule + "\n" + texts;
     }
     if (name == "live") {
       if (w.size() != 1) throw RuntimeError("live takes DEMO/VARIANT");

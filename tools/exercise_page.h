@@ -6,7 +6,7 @@
 // Placeholders, anywhere in a line:
 //   {{metric DEMO/VARIANT NAME DIGITS}}  the metric NAME of that render, DIGITS decimals
 //   {{param DEMO/VARIANT NAME}}          the value of parameter NAME in that render
-//   {{pictures DEMO/VARIANT ...}}        a table: each variant's golden and its description
+//   {{pictures DEMO/VARIANT ...}}        a table: the goldens side by side, each variant's text below
 //   {{live DEMO/VARIANT}}                the command that shows it in a window
 //   {{demos SECTION}}                    the built demos whose lecture section starts with SECTION
 // and one block, each of its three lines alone on its line:

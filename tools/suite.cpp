@@ -47,12 +47,28 @@ std::string batch_text(const std::vector<RenderJob>& jobs) {
 
 }  // namespace
 
-std::vector<std::string> demos(const Paths& paths) {
-  std::ifstream in(paths.demo_list);
-  if (!in) throw RuntimeError("cannot read the demo list " + paths.demo_list + " (configure first)");
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuntimeError("cannot read " + path);
   std::stringstream text;
   text << in.rdbuf();
-  return lines(text.str());
+  return text.str();
+}
+
+void write_text_atomic(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream f(temp, std::ios::binary);
+    f << text;
+    if (!f) throw RuntimeError("cannot write " + path);
+  }
+  std::filesystem::rename(temp, path);
+}
+
+std::vector<std::string> demos(const Paths& paths) {
+  if (!std::filesystem::is_regular_file(paths.demo_list))
+    throw RuntimeError("cannot read the demo list " + paths.demo_list + " (configure first)");
+  return lines(read_text(paths.demo_list));
 }
 
 std::vector<std::string> variants(const Paths& paths, const std::string& demo) {
@@ -124,8 +140,13 @@ Batch render_batch(const Paths& paths, const std::string& demo, const std::strin
       if (j.contains("error")) {
         render.error = j["error"].get<std::string>();
       } else {
-        render = Render{"", j.at("render_ms").get<double>(), j.at("GL_RENDERER").get<std::string>(),
-                        j.at("context").get<int>()};
+        render = Render{"",
+                        j.at("render_ms").get<double>(),
+                        j.at("GL_RENDERER").get<std::string>(),
+                        j.at("context").get<int>(),
+                        j.value("section", ""),
+                        j.value("summary", ""),
+                        j.value("variant_meaning", "")};
       }
     } catch (const nlohmann::json::exception& e) {
       throw RuntimeError(on + " --batch printed no valid JSON line: " + e.what());
@@ -134,7 +155,8 @@ Batch render_batch(const Paths& paths, const std::string& demo, const std::strin
   return batch;
 }
 
-Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png) {
+Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png,
+            bool always_diff) {
   Check c;
   const std::string golden_file = golden_path(paths, demo, variant);
   try {
@@ -142,11 +164,10 @@ Check check(const Paths& paths, const std::string& demo, const std::string& vari
     const Image frame = read_png(png);
     const Image golden = read_png(golden_file);
     c.result = compare_images(frame, golden, tolerance);
-    if (!c.result->passed) {
-      const std::string stem = png.substr(0, png.size() - 4);
-      write_png_atomic(golden, stem + ".golden.png");
+    const std::string stem = png.substr(0, png.size() - 4);
+    if (!c.result->passed) write_png_atomic(golden, stem + ".golden.png");
+    if (!c.result->passed || always_diff)
       write_png_atomic(amplified_difference(frame, golden, tolerance), stem + ".diff.png");
-    }
   } catch (const RuntimeError& e) {
     c.problem = e.what();
   }

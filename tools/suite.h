@@ -26,10 +26,11 @@ struct RenderJob {
 };
 
 struct Render {
-  std::string error;     // why it did not render; empty when it did
-  double render_ms = 0;  // from its JSON line
-  std::string renderer;  // GL_RENDERER
-  int context = 0;       // which of the batch's contexts drew it (1, 2, ...)
+  std::string error;                      // why it did not render; empty when it did
+  double render_ms = 0;                   // from its JSON line
+  std::string renderer;                   // GL_RENDERER
+  int context = 0;                        // which of the batch's contexts drew it (1, 2, ...)
+  std::string section, summary, meaning;  // the demo's lecture section and summary, the variant's text
   bool rendered() const { return error.empty(); }
 };
 
@@ -61,8 +62,15 @@ std::string golden_path(const Paths& paths, const std::string& demo, const std::
 Batch render_batch(const Paths& paths, const std::string& demo, const std::string& backend,
                    const std::vector<RenderJob>& jobs, const std::vector<std::string>& env = {});
 
-// Compares a render with its golden. On failure writes <png>.golden.png and <png>.diff.png beside it.
-Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png);
+// Compares a render with its golden. On failure writes <png>.golden.png and <png>.diff.png beside it,
+// <png>.diff.png also on success where `always_diff`.
+Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png,
+            bool always_diff = false);
+
+// A text file read whole; throws RuntimeError when it cannot be read.
+std::string read_text(const std::string& path);
+// Writes through <path>.tmp and a rename, so no reader sees half a file.
+void write_text_atomic(const std::string& path, const std::string& text);
 
 // Creates a folder and its parents.
 void make_folders(const std::string& path);

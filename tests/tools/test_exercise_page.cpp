@@ -34,9 +34,9 @@ TEST(ExercisePage, MetricsAndParametersAreFormattedFromTheRender) {
 }
 
 TEST(ExercisePage, PicturesAreGoldensWithTheVariantText) {
-  EXPECT_EQ(expand_exercise_page("{{pictures alpha/one}}", made_up()),
-            "| golden | what it shows |\n|---|---|\n"
-            "| ![alpha/one](../golden/alpha/one.png) | `alpha/one`: the \\| first |\n");
+  EXPECT_EQ(expand_exercise_page("{{pictures alpha/one beta/one}}", made_up()),
+            "| ![alpha/one](../golden/alpha/one.png) | ![beta/one](../golden/beta/one.png) |\n|---|---|\n"
+            "| `alpha/one`: the \\| first | `beta/one`: the \\| first |\n");
   EXPECT_EQ(expand_exercise_page("{{live beta/one}}", made_up()), "`build/bin/beta --variant one`\n");
 }
 
