@@ -19,5 +19,8 @@ cglab_add_demo(accum_aa)
 cglab_add_demo(ssaa)
 cglab_add_demo(msaa)
 cglab_add_demo(post_aa)
+cglab_add_demo(depth_of_field)
+cglab_add_demo(motion_blur)
+cglab_add_demo(soft_shadows)
 
 cglab_write_demo_list()

@@ -17,13 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "accum/accum_buffer.h"
 #include "accum/jitter.h"
 #include "accum/jitter_view.h"
+#include "accum/scene_kit.h"
 #include "app/demo.h"
-#include "core/errors.h"
 #include "toolkit/shapes.h"
-#include "toolkit/text.h"
 #include "toolkit/view.h"
 
 namespace {
@@ -76,17 +74,8 @@ Inset inset_for(int width, int height) {
 // ends at 20 units, where its tiles are still two pixels deep at 256x256; beyond, the ground is
 // plain (finer tiles would alias at any pass count, and no reference could converge).
 void draw_scene() {
+  cglab::accum::draw_checker_floor(-1.5, -14, 14, 2, 20);
   glBegin(GL_QUADS);
-  for (int i = -14; i < 14; ++i) {
-    for (int k = 2; k < 20; ++k) {
-      const float c = (i + k) % 2 == 0 ? 0.85f : 0.18f;
-      glColor3f(c, c, c * 0.9f);
-      glVertex3d(i, -1.5, -k);
-      glVertex3d(i, -1.5, -(k + 1));
-      glVertex3d(i + 1, -1.5, -(k + 1));
-      glVertex3d(i + 1, -1.5, -k);
-    }
-  }
   glColor3f(0.3f, 0.3f, 0.28f);
   glVertex3d(-40, -1.5, -20);
   glVertex3d(-40, -1.5, -kFar);
@@ -114,7 +103,7 @@ void draw_scene() {
   glEnd();
 }
 
-class AccumAA final : public cglab::Demo {
+class AccumAA final : public cglab::accum::AccumScene {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
@@ -148,12 +137,7 @@ class AccumAA final : public cglab::Demo {
     return n;
   }
 
-  void validate(const cglab::ParamValues& p) const override {
-    if (!cglab::accum::has_jitter_offsets(p.integer("passes"))) {
-      throw cglab::UsageError("passes=" + std::to_string(p.integer("passes")) + ": use " +
-                              cglab::accum::jitter_offset_counts());
-    }
-  }
+  void validate(const cglab::ParamValues& p) const override { cglab::accum::check_jitter_offsets(p.integer("passes")); }
 
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
@@ -183,30 +167,11 @@ class AccumAA final : public cglab::Demo {
     }
   }
 
-  cglab::Metrics metrics(const cglab::Frame&) override {
-    cglab::Metrics m = accum_.metrics();
-    m.emplace_back("passes_rendered", passes_rendered_);
-    return m;
-  }
-
   // Error against 1024 passes (a 32x32 grid, emulated: exact sums) as a function of the pass count,
   // for the Red Book's tables and for grids, on each path; labels off, so the error is the scene's.
   void bench(cglab::BenchRunner& runner) override {
-    const cglab::BenchSample reference =
-        runner.measure({{"passes", std::to_string(kReferencePasses)}, {"accum", "emulated"}, {"labels", "off"}});
-    const bool has_native = runner.backend_offers(cglab::FramebufferNeeds{.depth_bits = 24, .accum_bits = 16});
-    for (const char* path : {"native", "emulated"}) {
-      if (std::string(path) == "native" && !has_native) continue;
-      for (const int n : {1, 2, 3, 4, 8, 15, 24, 66, 16, 64, 256}) {
-        const cglab::BenchSample s =
-            runner.measure({{"passes", std::to_string(n)}, {"accum", path}, {"labels", "off"}});
-        runner.row("passes", std::to_string(n), s, reference.image,
-                   {{"native", std::string(path) == "native" ? 1.0 : 0.0},
-                    {"redbook_table", cglab::accum::redbook_table(n).empty() ? 0.0 : 1.0},
-                    {"passes", double(n)},
-                    {"reference_passes", double(kReferencePasses)}});
-      }
-    }
+    cglab::accum::bench_passes(runner, {.depth_bits = 24, .accum_bits = 16},
+                               {.reference_passes = kReferencePasses, .settings = {{"labels", "off"}}});
   }
 
  private:
@@ -230,18 +195,11 @@ class AccumAA final : public cglab::Demo {
   }
 
   static void draw_caption(const cglab::Frame& f, int n) {
-    const int px = std::max(10, f.height / 30), margin = f.width / 40;
-    const cglab::text::Style style{.pixels = px, .box_alpha = 0.6f};
-    const std::string title = n == 1 ? "Ohne Anti-Aliasing (1 Bild)"
-                                     : "Anti-Aliasing mittels Accumulation Buffer: " + std::to_string(n) + " Bilder";
-    cglab::text::draw(title, margin, margin + px + px / 2, style);
-    cglab::text::draw(n == 1 ? "one image, no glAccum"
-                             : "glAccum(GL_ACCUM, 1/" + std::to_string(n) + ") per image, then glAccum(GL_RETURN, 1.0)",
-                      margin, margin, {.pixels = px * 4 / 5, .r = 0.8f, .g = 0.8f, .b = 0.8f, .box_alpha = 0.6f});
+    if (n == 1) return cglab::accum::draw_caption(f, "Ohne Anti-Aliasing (1 Bild)", "one image, no glAccum");
+    cglab::accum::draw_caption(
+        f, "Anti-Aliasing mittels Accumulation Buffer: " + std::to_string(n) + " Bilder",
+        "glAccum(GL_ACCUM, 1/" + std::to_string(n) + ") per image, then glAccum(GL_RETURN, 1.0)");
   }
-
-  cglab::accum::AccumBuffer accum_;
-  int passes_rendered_ = 0;
 };
 
 }  // namespace

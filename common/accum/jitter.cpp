@@ -35,12 +35,17 @@ std::string jitter_offset_counts() {
   return "1, 2, 3, 4, 8, 15, 24, 66 (the Red Book's tables) or a square (16, 64, 256, ...)";
 }
 
+void check_jitter_offsets(int passes) {
+  if (!has_jitter_offsets(passes)) {
+    throw UsageError(std::to_string(passes) + " passes have no jitter offsets: use " + jitter_offset_counts());
+  }
+}
+
 std::vector<JitterPoint> jitter_offsets(int passes) {
   const std::span<const JitterPoint> table = redbook_table(passes);
   if (!table.empty()) return {table.begin(), table.end()};
+  check_jitter_offsets(passes);
   const int k = square_side(passes);
-  if (k == 0)
-    throw UsageError(std::to_string(passes) + " passes have no jitter offsets: use " + jitter_offset_counts());
   std::vector<JitterPoint> grid;
   grid.reserve(size_t(passes));
   for (int j = 0; j < k; ++j) {

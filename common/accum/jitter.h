@@ -73,6 +73,8 @@ std::span<const JitterPoint> redbook_table(int size);  // empty where the file h
 bool has_jitter_offsets(int passes);
 // The pass counts that have one, for messages: "1, 2, 3, 4, 8, 15, 24, 66 or a square (16, 64, 256, ...)".
 std::string jitter_offset_counts();
+// Throws UsageError ("N passes have no jitter offsets: use ...") where has_jitter_offsets is false.
+void check_jitter_offsets(int passes);
 // The offsets of the contract above. Throws UsageError (naming jitter_offset_counts()) for other counts.
 std::vector<JitterPoint> jitter_offsets(int passes);
 
