@@ -6,6 +6,7 @@
 #   toolkit    what a demo's draw() calls: projections, GL enum tables, buffer views, shaders
 #   geometry   meshes with normals
 #   app        what a demo declares (demo.h), the CLI and the frame path
+#   depth      the chapter 6 depth kit: the z-fighting plane pair, its measurement and prediction
 #   lighting   the chapter 7 lighting kit: lit scene, probes against the reference, Phong shader
 #   accum      glAccum on every backend (native or emulated), jitter tables, the jittered frustum
 #   aa         scene anti-aliasing: the flat test scene drawn, SSAA, MSAA, the post-rendering filter
@@ -21,6 +22,7 @@ add_subdirectory(backends)
 add_subdirectory(toolkit)
 add_subdirectory(geometry)
 add_subdirectory(app)
+add_subdirectory(depth)
 add_subdirectory(lighting)
 add_subdirectory(accum)
 add_subdirectory(aa)

@@ -8,6 +8,7 @@
 // image with glDrawPixels: raw z_w as grey, or linearised, the eye distance
 // -z_e = fn / (f - z_w (f-n)) mapped from [n, f] to [0, 1]. Planes at equally spaced distances
 // show equal grey steps only in the linear view; in the raw view they crowd towards white.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "core/errors.h"
 #include "reference/depth_precision.h"
 #include "toolkit/readback.h"
+#include "toolkit/view.h"
 
 namespace {
 
@@ -55,26 +57,40 @@ void draw_planes(int count, const Frustum& fr) {
   }
 }
 
-// A checkered floor one unit below the eye, from the near plane to just before the far plane.
+// The floor's tiles: 16 rows from the near plane to just before the far plane, square where that
+// leaves at most 32 columns on each side of the view axis, wider where it would take more (a thin
+// slab far away, a wide field of view), so the work stays bounded whatever near, far and --size.
+struct FloorTiles {
+  static constexpr int kRows = 16, kMaxColumns = 32;
+  double depth, width;
+  int columns;  // on each side of the view axis
+};
+
+FloorTiles floor_tiles(const Frustum& fr) {
+  const double half_width = fr.right / fr.near * fr.far;  // the floor's half width at the far plane
+  const double depth = (fr.far - fr.near) / FloorTiles::kRows;
+  const double width = std::max(depth, half_width / FloorTiles::kMaxColumns);
+  return {depth, width, int(std::ceil(half_width / width))};
+}
+
+// A checkered floor one unit below the eye, tiled by floor_tiles().
 void draw_floor(const Frustum& fr) {
-  constexpr int kRows = 16;
-  const double tile = (fr.far - fr.near) / kRows;
-  const double half_width = fr.right / fr.near * fr.far;
-  const int columns = int(std::ceil(half_width / tile));
+  const FloorTiles t = floor_tiles(fr);
+  constexpr int kRows = FloorTiles::kRows;
   glBegin(GL_QUADS);
   for (int row = 0; row < kRows; ++row) {
-    const double z0 = -fr.near - row * tile;
-    const double z1 = row == kRows - 1 ? -0.999 * fr.far : z0 - tile;
-    for (int c = -columns; c < columns; ++c) {
+    const double z0 = -fr.near - row * t.depth;
+    const double z1 = row == kRows - 1 ? -fr.far + 0.001 * t.depth : z0 - t.depth;
+    for (int c = -t.columns; c < t.columns; ++c) {
       if ((row + c) % 2 == 0) {
         glColor3f(0.85f, 0.85f, 0.80f);
       } else {
         glColor3f(0.25f, 0.45f, 0.70f);
       }
-      glVertex3d(c * tile, -1, z0);
-      glVertex3d((c + 1) * tile, -1, z0);
-      glVertex3d((c + 1) * tile, -1, z1);
-      glVertex3d(c * tile, -1, z1);
+      glVertex3d(c * t.width, -1, z0);
+      glVertex3d((c + 1) * t.width, -1, z0);
+      glVertex3d((c + 1) * t.width, -1, z1);
+      glVertex3d(c * t.width, -1, z1);
     }
   }
   glEnd();
@@ -132,6 +148,9 @@ class DepthBuffer final : public cglab::Demo {
     if (p.num("far") <= p.num("near")) {
       throw cglab::UsageError("far (" + p.text("far") + ") must be greater than near (" + p.text("near") + ")");
     }
+    const std::string error =
+        cglab::perspective_error(p.num("near"), p.num("far"), std::tan(p.num("fov_y") * std::numbers::pi / 360));
+    if (!error.empty()) throw cglab::UsageError(error);
   }
 
   void draw(const cglab::Frame& f) override {

@@ -27,9 +27,11 @@ namespace {
 constexpr double kRefreshHz = 60;
 constexpr double kBarWidth = 0.08;  // of the screen width
 
-// The bar's centre at `time`, as a fraction of the width; it wraps around at the right edge.
+// The bar's centre at `time`, as a fraction of the width; it wraps around at the right edge. Where
+// speed·time overflows (--time 1e308) the distance travelled is taken within one period 1/speed.
 double bar_centre(double time, double speed) {
-  const double x = 0.15 + speed * time;
+  const double travelled = std::isfinite(speed * time) ? speed * time : std::fmod(time, 1 / speed) * speed;
+  const double x = 0.15 + travelled;
   return x - std::floor(x);
 }
 

@@ -81,7 +81,7 @@ void draw_eye(double eye_x, double convergence, double aspect) {
   glDisable(GL_DEPTH_TEST);
 }
 
-// The lecture's parallax e·(1 - c/z), in pixels of a picture `width` wide.
+// The off-axis projection's parallax e·(1 - c/z), in pixels of a picture `width` wide.
 double predicted_parallax_px(double z, double separation, double convergence, int width, int height) {
   const double window_width = 2 * convergence * tan_half_fov() * width / height;
   return separation * (1 - convergence / z) / window_width * width;

@@ -15,7 +15,7 @@ add_library(cglab_test_support STATIC support/gl_test_context.cpp)
 target_include_directories(cglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/demos)
 # The source tree, for tests that read shaders/ and golden/ themselves.
 target_compile_definitions(cglab_test_support PUBLIC CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_lighting cglab_accum cglab_aa
+target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_depth cglab_lighting cglab_accum cglab_aa
                       GTest::gtest_main)
 
 # cglab_test_folder(FOLDER LABEL [TIMEOUT]): tests/FOLDER/test_*.cpp as one executable.

@@ -1,7 +1,7 @@
 // double_buffer on real GL pixels: the simulated scan-out shows frame N above the tear line and
 // frame N+1 (1/60 s later) below it, with the bar where x(t) = fract(0.15 + speed * t) puts it;
 // single buffering shows no bar below the tear line; VSYNC shows one whole frame. The parameters
-// reach the window backend as FramebufferNeeds::single_buffered and Demo::swap_interval.
+// become FramebufferNeeds::single_buffered and Demo::swap_interval.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,7 +52,9 @@ TEST(DoubleBuffer, VsyncShowsOneWholeFrame) {
   EXPECT_EQ(h.metric("bar_centre_top_px"), h.metric("bar_centre_bottom_px"));
 }
 
-TEST(DoubleBuffer, BufferingAndSwapIntervalReachTheWindowBackend) {
+// What the window backend is given: FramebufferNeeds::single_buffered and the swap interval (the
+// window itself is checked in tests/cli: a single-buffered window really has no back buffer).
+TEST(DoubleBuffer, BufferingAndSwapIntervalBecomeTheNeedsAndTheSwapInterval) {
   DoubleBufferDemo demo;
   const cglab::DemoInfo info = demo.info();
   cglab::ParamValues p(info.params);

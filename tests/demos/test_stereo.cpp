@@ -1,5 +1,5 @@
 // stereo on real GL pixels: in the anaglyph each card's cyan (right-eye) picture is shifted from
-// its red (left-eye) picture by the lecture's parallax e·(1 - c/z): zero on the convergence plane,
+// its red (left-eye) picture by the off-axis projection's parallax e·(1 - c/z): zero on the convergence plane,
 // crossed in front, uncrossed behind. glColorMask keeps the eyes apart: the anaglyph's red channel
 // is exactly the left eye's picture, its green and blue exactly the right eye's.
 #include <gtest/gtest.h>
@@ -60,10 +60,22 @@ TEST(Stereo, MetricsReportTheMeasuredAndPredictedParallax) {
   }
 }
 
-TEST(Stereo, AsksForAStereoBufferWhereOffered) {
-  StereoDemo demo;
-  const cglab::DemoInfo info = demo.info();
-  EXPECT_TRUE(demo.needs(cglab::ParamValues(info.params)).stereo_if_offered);
+// What the headless contexts can show of "stereo where offered": the demo asks for it, gets none,
+// and draws the anaglyph instead (the window's fallback to mono is checked in tests/cli).
+TEST(Stereo, AsksForStereoAndDrawsTheAnaglyphWithoutIt) {
+  DemoHarness h(std::make_unique<StereoDemo>(), "anaglyph", {}, kSize, kSize);
+  EXPECT_TRUE(StereoDemo().needs(h.params()).stereo_if_offered);
+  const cglab::Image image = h.draw();
+  ASSERT_FALSE(h.framebuffer().stereo);
+  EXPECT_EQ(h.metric("stereo_buffers"), 0);
+  long red_only = 0, cyan_only = 0;  // the near and far cards' fringes
+  for (size_t i = 0; i < image.rgb.size(); i += 3) {
+    const bool red = image.rgb[i] > 128, cyan = image.rgb[i + 1] > 128 && image.rgb[i + 2] > 128;
+    red_only += red && !cyan;
+    cyan_only += cyan && !red;
+  }
+  EXPECT_GT(red_only, 50);
+  EXPECT_GT(cyan_only, 50);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // reference/depth_precision.h on its own: the window depth maps near to 0 and far to 1 and is
 // inverted by eye_distance; the exact step towards the eye is what the inverse gives one step
-// nearer; the first-order estimate exceeds it by the factor 1 + c·d.
+// nearer; the first-order estimate exceeds it by the factor 1 + c·d; farthest_resolved is where a
+// gap proportional to the distance meets the resolvable depth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,6 +49,18 @@ TEST(DepthPrecision, FirstOrderEstimateOvershootsByOnePlusTheRelativeStep) {
   }
   // Where one step is a fifth of the distance (near 0.001, d 13.9, 16 bits) the estimate is 21 % too large.
   EXPECT_NEAR(first_order_step(13.9, 0.001, 100, 16) / step_towards_eye(13.9, 0.001, 100, 16), 1.212, 0.001);
+}
+
+TEST(DepthPrecision, FarthestResolvedIsWhereAProportionalGapMeetsTheNearerBy) {
+  for (double dz_w : {1 / steps(16), resolvable_window_depth(24)}) {
+    for (double g : {1e-4, 1e-3, 0.05}) {
+      const double d = farthest_resolved(g, 1, 100, dz_w);
+      EXPECT_NEAR(nearer_by(d, 1, 100, dz_w), g * d, 1e-9 * d) << "g " << g;
+      EXPECT_LT(nearer_by(0.9 * d, 1, 100, dz_w), 0.9 * g * d) << "nearer: the gap is larger than the step";
+    }
+  }
+  EXPECT_LT(kFloatDepthUlp * steps(16), 0.004) << "at 16 bits the float rounding hardly counts";
+  EXPECT_NEAR(resolvable_window_depth(24) * steps(24), 2, 1e-6) << "at 24 bits it doubles the step";
 }
 
 }  // namespace
