@@ -5,16 +5,20 @@
 // The probe, an orange bar whose alpha rises from 0 (left) to 1 (right), is drawn through all six
 // stages over a checkerboard and behind a nearer blue occluder. Its stencil operation is GL_INCR
 // for all three cases, so the stencil view counts exactly the fragments that reached the stencil
-// test. What the pictures show:
-// - scissor first: outside the scissor box (yellow outline) nothing changes, not even the stencil;
+// test. That count is the only trace a rejected fragment leaves, so the order shows only around
+// the stencil test (the *_stencil variants):
+// - scissor before stencil: outside the scissor box (yellow outline) the stencil stays 0;
 // - alpha before stencil: the transparent left end (alpha <= alpha_ref) leaves the stencil at 0;
 // - stencil before depth: the fragments behind the occluder fail the depth test, but they did
 //   reach the stencil test (dpfail = INCR counts them); where the stencil stripe (stored 1) fails
-//   glStencilFunc(GL_EQUAL, 0, 0xFF), no colour is drawn, but sfail = INCR counts there too;
-// - depth before blending: only fragments that passed the depth test are blended, so the
-//   occluder stays pure blue, while without the depth test the probe blends over it.
-// Dithering (on by default in GL) comes last; Mesa's 8-bit-per-channel buffers do not dither, so
-// here it changes no pixel.
+//   glStencilFunc(GL_EQUAL, 0, 0xFF), no colour is drawn, but sfail = INCR counts there too.
+// Three adjacent pairs no picture can show. Scissor and alpha test only discard, so either order
+// discards the same fragments. Depth test and blending: a fragment that fails the depth test is
+// not written, blended or not, and blending does not change its depth, so either order writes the
+// same pixels; the colour pictures show what the depth test does (the occluder stays pure blue,
+// without it the probe blends over it), not the order. Dithering (on by default in GL) comes last;
+// Mesa's 8-bit-per-channel buffers do not dither, so here it changes no pixel (dither=off renders
+// the same bytes) and its place after blending cannot be seen.
 #include "app/demo.h"
 #include "toolkit/readback.h"
 #include "toolkit/shapes.h"
@@ -85,7 +89,8 @@ class FragmentTests final : public cglab::Demo {
         .name = "fragment_tests",
         .section = "6 Abfolge der Testoperationen",
         .summary =
-            "scissor, alpha, stencil, depth test, blending, dithering: each stage sees only what the earlier passed",
+            "scissor, alpha, stencil, depth test, blending, dithering: the stencil counts show which stages come "
+            "before the stencil test and that the depth test comes after it",
         .variants =
             {{"all_stages",
               "all six stages: clipped by the scissor box, the left end alpha-tested away, a gap at "

@@ -26,13 +26,16 @@ void draw_scene(float aspect) {
   glColor3f(0.80f, 0.30f, 0.40f);
   glVertex3f(-aspect, 1, -0.9f);
   glEnd();
-  glColor3f(0.95f, 0.35f, 0.10f);  // triangle, nearest, drawn first
+  glColor3f(0.95f, 0.35f, 0.10f);  // triangle, nearer (z 0.5), drawn first
   glBegin(GL_TRIANGLES);
   glVertex3f(-0.75f, -0.70f, 0.5f);
   glVertex3f(0.35f, -0.70f, 0.5f);
   glVertex3f(-0.20f, 0.35f, 0.5f);
   glEnd();
-  glColor3f(0.20f, 0.85f, 0.30f);  // disc, behind the triangle, drawn after it
+  // Disc, farther (z 0), drawn after the triangle: without the depth test (the default, and the
+  // slide's three pictures) it covers the triangle where they overlap; with depth_test=on the
+  // triangle hides that part of the disc.
+  glColor3f(0.20f, 0.85f, 0.30f);
   cglab::shapes::disc({0.25f, 0.10f, 0.0f}, 0.55f, 48);
 }
 

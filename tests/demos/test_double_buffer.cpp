@@ -69,4 +69,16 @@ TEST(DoubleBuffer, BufferingAndSwapIntervalBecomeTheNeedsAndTheSwapInterval) {
   EXPECT_THROW(p.set("speed", "-1"), cglab::UsageError);
 }
 
+// Issue 12, item 14: --time 1e308 made speed·time infinite and the bar's position NaN (no bar).
+TEST(DoubleBuffer, HugeTimesStillShowTheBar) {
+  for (double time : {1e308, 1.7e308, 1e300}) {
+    const double x = bar_centre(time, 3);
+    EXPECT_TRUE(x >= 0 && x < 1) << "time " << time << ": " << x;
+  }
+  DemoHarness h(std::make_unique<DoubleBufferDemo>(), "vsync", {}, kSize, kSize);
+  const cglab::Image image = h.draw(1e308);
+  EXPECT_NEAR(bar_centre_on_row(image, kSize / 10), bar_centre(1e308, 3) * kSize, 0.6);
+  EXPECT_EQ(h.metric("bar_centre_top_px"), h.metric("bar_centre_bottom_px"));
+}
+
 }  // namespace

@@ -2,7 +2,9 @@
 // geometry the stencil holds what the stages let through (0 where the scissor or the alpha test
 // rejected the probe, 1 where it reached the stencil test, 2 on the stripe, where it failed it and
 // sfail counted), and the colour is the checkerboard, the occluder or the probe blended with
-// alpha over what is behind it, as each variant switches a stage off.
+// alpha over what is behind it, as each variant switches a stage off; the scissor test keeps the
+// stencil untouched only while it is on (it comes first), and dithering changes no byte here, as
+// the demo's text says.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,6 +83,20 @@ TEST(FragmentTests, ColoursOfEveryStageCombination) {
 
   DemoHarness no_scissor(std::make_unique<FragmentTestsDemo>(), "no_scissor_test", {}, kSize, kSize);
   expect_colour(no_scissor.draw(), 0.85, 0.05, blended(0.85, {0.85, 0.82, 0.70}), "right of where the box was");
+}
+
+TEST(FragmentTests, WithoutTheScissorTestTheRightEndReachesTheStencil) {
+  DemoHarness h(std::make_unique<FragmentTestsDemo>(), "all_stages_stencil", {{"scissor_test", "off"}}, kSize, kSize);
+  h.draw();
+  EXPECT_EQ(stencil(0.85, 0), 1) << "right of where the box was: now counted";
+  EXPECT_EQ(stencil(0.05, 0.45), 1) << "above where the box was: now counted";
+}
+
+TEST(FragmentTests, DitheringChangesNoByteOnThese8BitBuffers) {
+  DemoHarness on(std::make_unique<FragmentTestsDemo>(), "all_stages", {}, kSize, kSize);
+  const cglab::Image with = on.draw();
+  DemoHarness off(std::make_unique<FragmentTestsDemo>(), "all_stages", {{"dither", "off"}}, kSize, kSize);
+  EXPECT_EQ(off.draw().rgb, with.rgb);
 }
 
 }  // namespace

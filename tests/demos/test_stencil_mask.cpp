@@ -111,8 +111,8 @@ TEST(StencilMask, TheDepthTestDecidesWhichShapeIsInFront) {
   // A point inside both the triangle (drawn first, z 0.5) and the disc (drawn after it, z 0).
   const int x = int((-0.05 + 1) / kPixel), row = int((1 - -0.2) / kPixel);
   DemoHarness off(std::make_unique<StencilMaskDemo>(), "color_without_stencil", {}, kSize, kSize);
-  const std::uint8_t* disc = off.draw().pixel(x, row);
-  EXPECT_GT(disc[1], 200) << "depth test off: the disc, drawn last, covers the triangle";
+  const cglab::Image without_depth = off.draw();
+  EXPECT_GT(without_depth.pixel(x, row)[1], 200) << "depth test off: the disc, drawn last, covers the triangle";
   DemoHarness on(std::make_unique<StencilMaskDemo>(), "color_without_stencil", {{"depth_test", "on"}}, kSize, kSize);
   const cglab::Image with_depth = on.draw();
   EXPECT_GT(with_depth.pixel(x, row)[0], 200) << "depth test on: the nearer triangle hides the disc";

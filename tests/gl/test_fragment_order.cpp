@@ -46,7 +46,8 @@ class FragmentOrder : public ::testing::Test {
   static int stencil_at(int x) { return cglab::stencil_at(x, 1); }
   static double depth_at(int x) { return cglab::depth_at(x, 1); }
   static std::vector<int> colour_at(int x) {
-    const std::uint8_t* c = cglab::read_frame(kWidth, kHeight).pixel(x, kHeight - 2);
+    const cglab::Image frame = cglab::read_frame(kWidth, kHeight);
+    const std::uint8_t* c = frame.pixel(x, kHeight - 2);
     return {c[0], c[1], c[2]};
   }
   static std::vector<int> bytes(float r, float g, float b) {
