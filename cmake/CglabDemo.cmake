@@ -4,7 +4,8 @@ set_property(GLOBAL PROPERTY CGLAB_DEMOS "")
 function(cglab_add_demo name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   # Every layer a demo may call; static libraries, so a demo carries only what it uses.
-  target_link_libraries(${name} PRIVATE cglab_app cglab_toolkit cglab_geometry cglab_depth cglab_lighting cglab_accum cglab_aa)
+  target_link_libraries(${name} PRIVATE cglab_app cglab_toolkit cglab_geometry cglab_depth cglab_lighting cglab_accum cglab_aa
+                        cglab_color)
   set_property(GLOBAL APPEND PROPERTY CGLAB_DEMOS ${name})
 endfunction()
 

@@ -2,6 +2,7 @@
 # Every target includes common/, so code names a header by its folder: "app/demo.h".
 #   core       errors, parameters, PNG images, framebuffer needs (no GL)
 #   reference  CPU models of what GL should produce (no GL calls; GL's enum values only)
+#   color      colour models, intensity steps, halftone patterns, geometric optics (no GL at all)
 #   backends   contexts (OSMesa, EGL, the window module) and the glad loader
 #   toolkit    what a demo's draw() calls: projections, GL enum tables, buffer views, shaders
 #   geometry   meshes with normals
@@ -18,6 +19,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(reference)
+add_subdirectory(color)
 add_subdirectory(backends)
 add_subdirectory(toolkit)
 add_subdirectory(geometry)

@@ -1,5 +1,5 @@
 # Tests mirror the code: one folder per layer they check, one executable per folder.
-#   core/ reference/ geometry/ accum/   the CPU side alone     (label unit)
+#   core/ reference/ geometry/ accum/ color/   the CPU side alone  (label unit)
 #   app/               the base's own pieces without GL         (label unit)
 #   gl/                GL behaviour against the CPU models      (label gl)
 #   demos/             one file per demo, driving its own code  (label demos)
@@ -16,7 +16,7 @@ target_include_directories(cglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 # The source tree, for tests that read shaders/ and golden/ themselves.
 target_compile_definitions(cglab_test_support PUBLIC CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_depth cglab_lighting cglab_accum cglab_aa
-                      GTest::gtest_main)
+                      cglab_color GTest::gtest_main)
 
 # cglab_test_folder(FOLDER LABEL [TIMEOUT]): tests/FOLDER/test_*.cpp as one executable.
 function(cglab_test_folder folder label)
@@ -31,6 +31,7 @@ cglab_test_folder(app unit)
 cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(accum unit)
+cglab_test_folder(color unit)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 

@@ -1,0 +1,5 @@
+# Colour models, intensity steps, halftone patterns and geometric optics (lecture 7.1) as CPU code:
+# what the colour demos draw and what their tests check real pixels against. No GL calls.
+add_library(cglab_color STATIC color_models.cpp intensity.cpp halftone.cpp optics.cpp)
+cglab_layer(cglab_color)
+target_link_libraries(cglab_color PUBLIC cglab_core)
