@@ -22,5 +22,6 @@ cglab_add_demo(post_aa)
 cglab_add_demo(depth_of_field)
 cglab_add_demo(motion_blur)
 cglab_add_demo(soft_shadows)
+cglab_add_demo(color_models)
 
 cglab_write_demo_list()

@@ -51,7 +51,9 @@ double lab_f_inverse(double f) { return f > kDelta ? f * f * f : 3 * kDelta * kD
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 
 // Fixed decimals with trailing zeros (and a trailing point) dropped; never "-0".
-std::string format_number(double v, int decimals) {
+}  // namespace
+
+std::string format_decimal(double v, int decimals) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
   std::string s = text;
@@ -63,9 +65,11 @@ std::string format_number(double v, int decimals) {
   return s;
 }
 
+namespace {
+
 std::string join(const std::vector<double>& values, int decimals) {
   std::string s;
-  for (double v : values) s += (s.empty() ? "" : ",") + format_number(v, decimals);
+  for (double v : values) s += (s.empty() ? "" : ",") + format_decimal(v, decimals);
   return s;
 }
 
@@ -109,7 +113,7 @@ Cmyk rgb_to_cmyk(const Rgb& c) {
 
 Rgb cmyk_to_rgb(const Cmyk& c) { return {(1 - c.c) * (1 - c.k), (1 - c.m) * (1 - c.k), (1 - c.y) * (1 - c.k)}; }
 
-Rgb hsv_to_rgb(const Hsv& hsv) {
+HsvSteps hsv_steps(const Hsv& hsv) {
   const double h = hsv.h >= 360 ? hsv.h - 360 : hsv.h;  // 360° is 0°: the table's last row ends below 360
   const double c = hsv.v * hsv.s;
   const double x = c * (1 - std::fabs(std::fmod(h / 60, 2.0) - 1));
@@ -123,8 +127,10 @@ Rgb hsv_to_rgb(const Hsv& hsv) {
     case 4: p = {x, 0, c}; break;
     default: p = {c, 0, x}; break;
   }
-  return {p.r + m, p.g + m, p.b + m};
+  return {c, x, m, p, {p.r + m, p.g + m, p.b + m}};
 }
+
+Rgb hsv_to_rgb(const Hsv& hsv) { return hsv_steps(hsv).rgb; }
 
 Hsv rgb_to_hsv(const Rgb& c) {
   const double v = std::max({c.r, c.g, c.b});
@@ -223,9 +229,9 @@ AllModels parse_conversion(const std::string& text) {
 std::string format_rgb(const Rgb8& b) { return "rgb=" + join({double(b.r), double(b.g), double(b.b)}, 0); }
 std::string format_cmyk(const Cmyk& c) { return "cmyk=" + join({c.c, c.m, c.y, c.k}, 4); }
 std::string format_hsv(const Hsv& c) {
-  std::string h = format_number(c.h, 2);
+  std::string h = format_decimal(c.h, 2);
   if (h == "360") h = "0";  // H just below 360 rounds to 360, the same hue as 0
-  return "hsv=" + h + "," + format_number(c.s, 4) + "," + format_number(c.v, 4);
+  return "hsv=" + h + "," + format_decimal(c.s, 4) + "," + format_decimal(c.v, 4);
 }
 std::string format_lab(const Lab& c) { return "lab=" + join({c.l, c.a, c.b}, 2); }
 

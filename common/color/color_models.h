@@ -44,7 +44,15 @@ Rgb cmy_to_rgb(const Cmy& cmy);
 Cmyk rgb_to_cmyk(const Rgb& rgb);
 Rgb cmyk_to_rgb(const Cmyk& cmyk);  // R = (1 - C)(1 - K), ...
 
-// The lecture's conversion: C = V·S, X = C·(1 - |(H/60°) mod 2 - 1|), m = V - C, the sector table.
+// The lecture's conversion: C = V·S, X = C·(1 - |(H/60°) mod 2 - 1|), m = V - C, the sector table
+// gives (R', G', B'), and the colour is (R' + m, G' + m, B' + m). The steps are kept so that a
+// picture can show the slide's intermediate values.
+struct HsvSteps {
+  double c, x, m;
+  Rgb primed;  // (R', G', B')
+  Rgb rgb;     // (R' + m, G' + m, B' + m), 0..1
+};
+HsvSteps hsv_steps(const Hsv& hsv);
 Rgb hsv_to_rgb(const Hsv& hsv);
 Hsv rgb_to_hsv(const Rgb& rgb);  // H in [0, 360)
 
@@ -77,6 +85,8 @@ AllModels parse_conversion(const std::string& model_equals_values);
 // integers for rgb, up to 4 decimals for cmyk, S and V, up to 2 for H and L*a*b* (trailing zeros
 // dropped, never "-0").
 std::string format_all(const AllModels& colour);
+// A number with up to `decimals` decimals, trailing zeros dropped, never "-0" (as the lines use).
+std::string format_decimal(double value, int decimals);
 std::string format_rgb(const Rgb8& bytes);
 std::string format_cmyk(const Cmyk& cmyk);
 std::string format_hsv(const Hsv& hsv);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "color/color_models.h"
@@ -13,6 +14,12 @@ namespace cglab::color {
 namespace {
 
 constexpr double kEps = 1e-12;
+
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
 
 void expect_rgb_near(const Rgb& a, const Rgb& b, double eps, const std::string& what = "") {
   EXPECT_NEAR(a.r, b.r, eps) << what;
@@ -130,7 +137,7 @@ TEST(RoundTrip, AllColoursThroughHsv) {
   const double largest = all_colours_round_trip(rgb_to_hsv, hsv_to_rgb, &off);
   EXPECT_EQ(off, 0);
   EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
-  RecordProperty("largest_difference_steps", std::to_string(largest * 255));
+  RecordProperty("largest_difference_steps", short_number(largest * 255));
 }
 
 TEST(RoundTrip, AllColoursThroughCmyk) {
@@ -138,6 +145,7 @@ TEST(RoundTrip, AllColoursThroughCmyk) {
   const double largest = all_colours_round_trip(rgb_to_cmyk, cmyk_to_rgb, &off);
   EXPECT_EQ(off, 0);
   EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
+  RecordProperty("largest_difference_steps", short_number(largest * 255));
 }
 
 TEST(RoundTrip, AllColoursThroughLab) {
@@ -145,6 +153,7 @@ TEST(RoundTrip, AllColoursThroughLab) {
   const double largest = all_colours_round_trip(rgb_to_lab, lab_to_rgb, &off);
   EXPECT_EQ(off, 0);
   EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
+  RecordProperty("largest_difference_steps", short_number(largest * 255));
 }
 
 // What a student pipes back in: the printed numbers, parsed again, give the same bytes.
@@ -170,14 +179,17 @@ TEST(Lab, PublishedValuesOfThePrimaries) {
     Rgb rgb;
     Lab lab;
   };
+  double worst = 0;
   for (const Known& k :
        {Known{{1, 0, 0}, {53.24, 80.09, 67.20}}, Known{{0, 1, 0}, {87.73, -86.18, 83.18}},
         Known{{0, 0, 1}, {32.30, 79.19, -107.86}}, Known{{1, 1, 1}, {100, 0, 0}}, Known{{0, 0, 0}, {0, 0, 0}}}) {
     const Lab lab = rgb_to_lab(k.rgb);
+    worst = std::max({worst, std::fabs(lab.l - k.lab.l), std::fabs(lab.a - k.lab.a), std::fabs(lab.b - k.lab.b)});
     EXPECT_NEAR(lab.l, k.lab.l, 0.01);
     EXPECT_NEAR(lab.a, k.lab.a, 0.03);
     EXPECT_NEAR(lab.b, k.lab.b, 0.03);
   }
+  RecordProperty("largest_difference_to_published", short_number(worst));
   for (int v = 0; v < 256; ++v) {
     const Lab grey = rgb_to_lab(from_bytes({v, v, v}));
     EXPECT_NEAR(grey.a, 0, 1e-12);
