@@ -25,5 +25,6 @@ cglab_add_demo(soft_shadows)
 cglab_add_demo(color_models)
 cglab_add_demo(intensity)
 cglab_add_demo(halftone)
+cglab_add_demo(optics)
 
 cglab_write_demo_list()

@@ -117,7 +117,7 @@ Bend refract_or_reflect(Vec2 d, Vec2 normal, double n1, double n2) {
 
 RayPath trace_through_polygon(const std::vector<Vec2>& corners, double n_outside, double n_inside, Vec2 start,
                               Vec2 direction, int max_bends) {
-  RayPath path{{start}, normalised(direction), false};
+  RayPath path{{start}, normalised(direction), false, 0};
   bool inside = false;
   int last_face = -1;
   for (int bend = 0; bend < max_bends; ++bend) {
@@ -141,7 +141,11 @@ RayPath trace_through_polygon(const std::vector<Vec2>& corners, double n_outside
     const Bend bent = inside ? refract_or_reflect(path.exit_direction, -1 * outward, n_inside, n_outside)
                              : refract_or_reflect(path.exit_direction, outward, n_outside, n_inside);
     path.exit_direction = bent.direction;
-    if (bent.refracted) inside = !inside;
+    if (bent.refracted) {
+      inside = !inside;
+    } else {
+      ++path.internal_reflections;
+    }
     path.left_polygon = !inside;
     last_face = face;
     if (!inside) break;

@@ -72,6 +72,7 @@ struct RayPath {
   std::vector<Vec2> points;  // the start, every hit point
   Vec2 exit_direction;       // the direction after the last bend (or the start's, if none)
   bool left_polygon;         // whether the last bend took the ray out again
+  int internal_reflections;  // bends that were total internal reflections
 };
 RayPath trace_through_polygon(const std::vector<Vec2>& corners_ccw, double n_outside, double n_inside, Vec2 start,
                               Vec2 direction, int max_bends = 6);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "color/optics.h"
@@ -12,6 +13,12 @@ namespace cglab::optics {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
 
 // Index pairs: air/glass both ways, air/water, air/diamond, almost equal, equal, extreme.
 const std::vector<std::pair<double, double>> kPairs = {
@@ -81,7 +88,8 @@ TEST(Fresnel, StressPointsAreFiniteInRangeAndConserveEnergy) {
     }
   }
   EXPECT_LE(worst_sum, 4 * std::numeric_limits<double>::epsilon()) << "R + T = 1 over " << points << " points";
-  RecordProperty("largest_R_plus_T_minus_1", std::to_string(worst_sum));
+  RecordProperty("largest_R_plus_T_minus_1", short_number(worst_sum));
+  RecordProperty("points", std::to_string(points));
 }
 
 TEST(Fresnel, NormalIncidence) {
@@ -148,6 +156,7 @@ TEST(Fresnel, AgreesWithTheLecturesFormWhereThatIsDefined) {
     }
   }
   EXPECT_LT(worst, 1e-13);
+  RecordProperty("largest_difference", short_number(worst));
 }
 
 TEST(Fresnel, MoreReflectionTheFlatterTheIncidence) {
@@ -174,8 +183,8 @@ TEST(Schlick, ExactAtTheEndsLargestErrorInBetween) {
     for (double alpha = 0; alpha <= 90; alpha += 0.003) {
       EXPECT_LE(std::fabs(schlick(n1, n2, alpha) - fresnel(n1, n2, alpha).r()), e.error + 1e-15);
     }
-    RecordProperty("schlick_" + std::to_string(n1) + "_" + std::to_string(n2),
-                   std::to_string(e.error) + " at " + std::to_string(e.alpha));
+    RecordProperty("schlick_" + short_number(n1) + "_to_" + short_number(n2),
+                   short_number(e.error) + " at " + short_number(e.alpha) + " degrees");
   }
 }
 
@@ -209,10 +218,25 @@ TEST(Prism, MinimumDeviation) {
     const RayPath path = trace_through_polygon(prism, 1.0, n, {hit.x - 2 * d.x, hit.y - 2 * d.y}, d);
     ASSERT_TRUE(path.left_polygon);
     ASSERT_EQ(path.points.size(), 3u);
+    EXPECT_EQ(path.internal_reflections, 0);
     EXPECT_NEAR(path.points[1].y, path.points[2].y, 1e-12) << "parallel to the base inside";
     const double deviation = -angle_between(d, path.exit_direction);
     EXPECT_NEAR(std::sin((apex + deviation) / 2 * kPi / 180) / std::sin(apex / 2 * kPi / 180), n, 1e-12);
   }
+}
+
+TEST(Prism, TotalInternalReflectionAtTheSecondFace) {
+  // n = 1.79, apex 60°, incidence 50°: inside, the second face is met at 34.7°, beyond the critical
+  // angle 34.0°; the ray is reflected down to the base and leaves there.
+  const double s = std::sqrt(3.0);
+  const std::vector<Vec2> prism = {{-1, 0}, {1, 0}, {0, s}};
+  const double heading = (-30 + 50) * kPi / 180;
+  const Vec2 d{std::cos(heading), std::sin(heading)};
+  const RayPath path = trace_through_polygon(prism, 1.0, 1.79, {-0.5 - 2 * d.x, s / 2 - 2 * d.y}, d);
+  EXPECT_EQ(path.internal_reflections, 1);
+  EXPECT_TRUE(path.left_polygon);
+  ASSERT_EQ(path.points.size(), 4u);
+  EXPECT_NEAR(path.points[3].y, 0, 1e-12) << "it leaves through the base";
 }
 
 }  // namespace
