@@ -26,5 +26,6 @@ cglab_add_demo(color_models)
 cglab_add_demo(intensity)
 cglab_add_demo(halftone)
 cglab_add_demo(optics)
+cglab_add_demo(reflection_color)
 
 cglab_write_demo_list()
