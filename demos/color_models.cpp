@@ -329,12 +329,15 @@ class ColorModels final : public cglab::Demo {
     const std::string& model = p.text("model");
     const cglab::Image image = cglab::read_frame(f.width, f.height);
     auto rgb_at = [&](int x, int y) { return image.pixel(x, f.height - 1 - y); };  // y up
+    const PixelRect frame{0, 0, f.width, f.height};
     ErrorSum sum;
     if (model == "swatch") {
       const PixelRect r = swatch_rect(f.width, f.height);
-      const std::uint8_t* c = rgb_at(r.x + r.width / 2, r.y + r.height / 2);
+      const int cx = r.x + r.width / 2, cy = r.y + r.height / 2;
       const color::HsvSteps s = color::hsv_steps({p.num("hue"), p.num("saturation"), p.num("value")});
       const color::Rgb8 bytes = color::to_bytes(s.rgb);
+      if (!frame.contains(cx, cy)) return {{"c", s.c}, {"x", s.x}, {"m", s.m}};  // a frame too small for the swatch
+      const std::uint8_t* c = rgb_at(cx, cy);
       return {{"swatch_r", c[0]},
               {"swatch_g", c[1]},
               {"swatch_b", c[2]},
@@ -354,7 +357,7 @@ class ColorModels final : public cglab::Demo {
         for (int x = square.x; x < square.x + square.width; ++x) {
           const double u = (x + 0.5 - square.x) / square.width, v = (y + 0.5 - square.y) / square.height;
           const color::Rgb exact = color::lab_to_rgb({p.num("lightness"), lab_axis(u), lab_axis(v)});
-          if (!color::in_gamut(exact)) continue;
+          if (!color::in_gamut(exact) || !frame.contains(x, y)) continue;
           ++in_gamut;
           a_min = std::min(a_min, lab_axis(u)), a_max = std::max(a_max, lab_axis(u));
           b_min = std::min(b_min, lab_axis(v)), b_max = std::max(b_max, lab_axis(v));

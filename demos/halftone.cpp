@@ -252,10 +252,12 @@ class Halftone final : public cglab::Demo {
 
     // The inset: the left end of the dithered row, zoom times enlarged.
     const Rect& z = l.magnified;
-    glPixelZoom(float(l.zoom), float(l.zoom));
-    glWindowPos2i(z.x, z.y);
-    glCopyPixels(d.x, d.y, z.width / l.zoom, z.height / l.zoom, GL_COLOR);
-    glPixelZoom(1, 1);
+    if (z.width > 0 && z.height > 0) {  // (a frame too small leaves no room for it)
+      glPixelZoom(float(l.zoom), float(l.zoom));
+      glWindowPos2i(z.x, z.y);
+      glCopyPixels(d.x, d.y, z.width / l.zoom, z.height / l.zoom, GL_COLOR);
+      glPixelZoom(1, 1);
+    }
 
     if (p.on("labels")) {
       const cglab::text::Style s{.pixels = t};
@@ -278,6 +280,7 @@ class Halftone final : public cglab::Demo {
     std::vector<double> means;
     for (int k = 0; k <= n * n; ++k) {
       const Rect r = grid.tile(k, f.width, f.height, t);
+      if (r.x < 0 || r.y < 0 || r.x + r.width > f.width || r.y + r.height > f.height) continue;  // a frame too small
       long lit = 0;
       for (int y = r.y; y < r.y + r.height; ++y) {
         for (int x = r.x; x < r.x + r.width; ++x) {
@@ -305,7 +308,8 @@ class Halftone final : public cglab::Demo {
     const int n = p.choice_value("matrix");
     const halftone::DitherMatrix m = halftone::dither_matrix(n);
     const ColourRamp& ramp = p.text("gradient") == "colour" ? kColour : kGrey;
-    const Rect d = dither_layout(f.width, f.height, p.integer("zoom")).dithered;
+    Rect d = dither_layout(f.width, f.height, p.integer("zoom")).dithered;
+    if (d.y < 0 || d.width <= 0) d.height = 0;  // a frame too small for the row: nothing to compare
     long wrong_pixels = 0;
     double worst_local = 0;
     const int window = 4 * std::max(n, 2);

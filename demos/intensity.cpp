@@ -127,7 +127,9 @@ class Intensity final : public cglab::Demo {
       std::vector<double> shown;     // the L* a monitor shows for it
       for (size_t j = 0; j < levels.size(); ++j) {
         const auto [x0, x1] = band_span(l, int(j), int(levels.size()));
-        const int byte = image.pixel((x0 + x1) / 2, f.height - 1 - (row.y0 + row.y1) / 2)[0];
+        const int x = (x0 + x1) / 2, y = (row.y0 + row.y1) / 2;
+        if (x < 0 || x >= f.width || y < 0 || y >= f.height) continue;  // a frame too small for the rows
+        const int byte = image.pixel(x, f.height - 1 - y)[0];
         max_error =
             std::max(max_error, std::abs(byte - color::to_byte(intensity::framebuffer_value(levels[j], e))) * 1.0);
         measured.push_back(intensity_of_byte(byte, e));

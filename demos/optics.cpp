@@ -113,6 +113,19 @@ std::vector<Vec2> prism_corners(int width, int height, double apex) {
   return {{cx - half_base, base}, {cx + half_base, base}, {cx, base + h}};
 }
 
+// How far a ray from `from` (inside the frame) runs in `direction` before it comes within 1.5
+// pixels of the frame's edge. Rays end there instead of being clipped by GL: where a line crosses
+// the edge, the backends' clipping can differ in the last pixel.
+double distance_to_edge(Vec2 from, Vec2 direction, int width, int height) {
+  double t = 1e9;
+  const double lo = 1.5, hi_x = width - 1.5, hi_y = height - 1.5;
+  if (direction.x > 0) t = std::min(t, (hi_x - from.x) / direction.x);
+  if (direction.x < 0) t = std::min(t, (lo - from.x) / direction.x);
+  if (direction.y > 0) t = std::min(t, (hi_y - from.y) / direction.y);
+  if (direction.y < 0) t = std::min(t, (lo - from.y) / direction.y);
+  return std::max(0.0, t);
+}
+
 // The ray of the dispersion view enters the left face at its midpoint with incidence `alpha`.
 struct PrismRay {
   Vec2 start, direction;
@@ -161,7 +174,11 @@ constexpr glm::vec3 kRsColour{1.0f, 0.6f, 0.2f}, kRpColour{0.3f, 0.8f, 1.0f}, kM
 
 std::vector<optics::RayPath> dispersion_paths(const cglab::ParamValues& p, int width, int height) {
   const std::vector<Vec2> corners = prism_corners(width, height, p.num("apex"));
-  const PrismRay r = prism_ray(corners, p.num("alpha"), std::min(width, height) * 0.4);
+  const PrismRay towards = prism_ray(corners, p.num("alpha"), 0);
+  const double before =
+      std::min(std::min(width, height) * 0.4,
+               distance_to_edge(towards.start, {-towards.direction.x, -towards.direction.y}, width, height));
+  const PrismRay r = prism_ray(corners, p.num("alpha"), before);
   std::vector<optics::RayPath> paths;
   for (const char* n : {"n_red", "n_green", "n_blue"}) {
     paths.push_back(optics::trace_through_polygon(corners, p.num("n1"), p.num(n), r.start, r.direction));
@@ -399,14 +416,14 @@ class Optics final : public cglab::Demo {
     // Three rays, one per channel, added up: where they coincide they are white.
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
-    const double exit_length = std::max(f.width, f.height);
     const auto paths = dispersion_paths(p, f.width, f.height);
     for (int c = 0; c < 3; ++c) {
       glColor3f(c == 0, c == 1, c == 2);
       glBegin(GL_LINE_STRIP);
       for (const Vec2& q : paths[c].points) glVertex2d(q.x, q.y);
       const Vec2 last = paths[c].points.back();
-      glVertex2d(last.x + exit_length * paths[c].exit_direction.x, last.y + exit_length * paths[c].exit_direction.y);
+      const double after = distance_to_edge(last, paths[c].exit_direction, f.width, f.height);
+      glVertex2d(last.x + after * paths[c].exit_direction.x, last.y + after * paths[c].exit_direction.y);
       glEnd();
     }
     glDisable(GL_BLEND);

@@ -189,6 +189,7 @@ class ReflectionColor final : public cglab::Demo {
     double worst_centre = 0, worst_bar = 0;
     for (size_t i = 0; i < s.size(); ++i) {
       const Column c = column(int(i), int(s.size()), f.width, f.height);
+      if (c.cy < 0 || c.bars.y < 0 || c.bars.y + c.bars.height > f.height) continue;  // a frame too small
       const std::uint8_t* px = image.pixel(int(c.cx), f.height - 1 - int(c.cy));
       for (int ch = 0; ch < 3; ++ch) {
         const std::string key = std::string(s[i].name) + "_seen_" + "rgb"[ch];
