@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -27,7 +28,6 @@
 namespace {
 
 namespace color = cglab::color;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Vec3 {
   double x, y, z;
@@ -51,14 +51,14 @@ struct OrbitView {
     glRotated(rot_y, 0, 1, 0);
   }
   Vec3 eye_of(Vec3 m) const {
-    const double cy = std::cos(rot_y * kPi / 180), sy = std::sin(rot_y * kPi / 180);
-    const double cx = std::cos(rot_x * kPi / 180), sx = std::sin(rot_x * kPi / 180);
+    const double cy = std::cos(rot_y * std::numbers::pi / 180), sy = std::sin(rot_y * std::numbers::pi / 180);
+    const double cx = std::cos(rot_x * std::numbers::pi / 180), sx = std::sin(rot_x * std::numbers::pi / 180);
     const Vec3 a{cy * m.x + sy * m.z, m.y, -sy * m.x + cy * m.z};
     return {a.x, cx * a.y - sx * a.z, sx * a.y + cx * a.z};
   }
   Vec3 model_of(Vec3 e) const {
-    const double cy = std::cos(rot_y * kPi / 180), sy = std::sin(rot_y * kPi / 180);
-    const double cx = std::cos(rot_x * kPi / 180), sx = std::sin(rot_x * kPi / 180);
+    const double cy = std::cos(rot_y * std::numbers::pi / 180), sy = std::sin(rot_y * std::numbers::pi / 180);
+    const double cx = std::cos(rot_x * std::numbers::pi / 180), sx = std::sin(rot_x * std::numbers::pi / 180);
     const Vec3 a{e.x, cx * e.y + sx * e.z, -sx * e.y + cx * e.z};
     return {cy * a.x - sy * a.z, a.y, sy * a.x + cy * a.z};
   }
@@ -103,7 +103,7 @@ void draw_cube(bool cmy) {
 constexpr double kApex = -0.55, kTop = 0.5, kRadius = 0.62;
 
 Vec3 hexagon_corner(int i) {
-  const double h = 60.0 * i * kPi / 180;
+  const double h = 60.0 * i * std::numbers::pi / 180;
   return {kRadius * std::cos(h), kTop, -kRadius * std::sin(h)};
 }
 
@@ -136,14 +136,14 @@ color::Rgb hexcone_colour(Vec3 p) {
   const double v = std::clamp((p.y - kApex) / (kTop - kApex), 0.0, 1.0);
   if (v <= 0) return {0, 0, 0};
   const double qx = p.x / (kRadius * v), qy = -p.z / (kRadius * v);  // unit hexagon, y = hue 90°
-  double angle = std::atan2(qy, qx) * 180 / kPi;
+  double angle = std::atan2(qy, qx) * 180 / std::numbers::pi;
   if (angle < 0) angle += 360;
   const int sector = std::min(int(angle / 60), 5);
-  const double mid = (60.0 * sector + 30) * kPi / 180;
-  const double s = std::min(1.0, (qx * std::cos(mid) + qy * std::sin(mid)) / std::cos(kPi / 6));
+  const double mid = (60.0 * sector + 30) * std::numbers::pi / 180;
+  const double s = std::min(1.0, (qx * std::cos(mid) + qy * std::sin(mid)) / std::cos(std::numbers::pi / 6));
   if (s <= 0) return {v, v, v};
   // Where the point's ray meets the rim: t from corner `sector` to the next.
-  const double c0 = 60.0 * sector * kPi / 180, c1 = 60.0 * (sector + 1) * kPi / 180;
+  const double c0 = 60.0 * sector * std::numbers::pi / 180, c1 = 60.0 * (sector + 1) * std::numbers::pi / 180;
   const double rx = qx / s - std::cos(c0), ry = qy / s - std::sin(c0);
   const double t = std::clamp(rx * (std::cos(c1) - std::cos(c0)) + ry * (std::sin(c1) - std::sin(c0)), 0.0, 1.0);
   return color::hsv_to_rgb({60.0 * (sector + t), s, v});

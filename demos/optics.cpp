@@ -13,6 +13,7 @@
 // Brewster's angle (R_p = 0) and, from the denser medium, the critical angle.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,8 +32,6 @@ namespace optics = cglab::optics;
 using cglab::text::Align;
 using optics::Vec2;
 
-constexpr double kPi = 3.14159265358979323846;
-
 int text_pixels(int height) { return std::clamp(height / 22, 10, 28); }
 std::string degrees_text(double d) { return cglab::color::format_decimal(d, 1) + "°"; }
 std::string number_text(double v, int decimals = 3) { return cglab::color::format_decimal(v, decimals); }
@@ -47,7 +46,7 @@ struct Diagram {
   Vec2 hit() const { return {width / 2.0, height / 2.0}; }
   double ray_length() const { return std::min(width, height) * 0.42; }
   Vec2 point(double angle, int sign, int up, double length) const {
-    const double a = angle * kPi / 180;
+    const double a = angle * std::numbers::pi / 180;
     return {hit().x + sign * length * std::sin(a), hit().y + up * length * std::cos(a)};
   }
 };
@@ -108,7 +107,8 @@ void arc_label(const Diagram& d, const std::string& name, double a, int sign, in
 // The prism of the dispersion view: equilateral-ish with the apex up, centred.
 std::vector<Vec2> prism_corners(int width, int height, double apex) {
   const double side = std::min(width, height) * 0.5;
-  const double half_base = side * std::sin(apex / 2 * kPi / 180), h = side * std::cos(apex / 2 * kPi / 180);
+  const double half_base = side * std::sin(apex / 2 * std::numbers::pi / 180),
+               h = side * std::cos(apex / 2 * std::numbers::pi / 180);
   const double cx = width / 2.0, base = height / 2.0 - h / 2;
   return {{cx - half_base, base}, {cx + half_base, base}, {cx, base + h}};
 }
@@ -134,8 +134,8 @@ PrismRay prism_ray(const std::vector<Vec2>& c, double alpha, double length) {
   const Vec2 a = c[2], b = c[0];  // the left face, from the apex down
   const Vec2 mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
   const double face = std::atan2(b.y - a.y, b.x - a.x);
-  const double inward = face + kPi / 2;               // counter-clockwise corners: inside is left of the edge
-  const double heading = inward + alpha * kPi / 180;  // from below the normal, heading up-right
+  const double inward = face + std::numbers::pi / 2;  // counter-clockwise corners: inside is left of the edge
+  const double heading = inward + alpha * std::numbers::pi / 180;  // from below the normal, heading up-right
   const Vec2 d{std::cos(heading), std::sin(heading)};
   return {{mid.x - length * d.x, mid.y - length * d.y}, d};
 }

@@ -6,13 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "color/optics.h"
 
 namespace cglab::optics {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string short_number(double v) {
   char text[32];
@@ -190,13 +189,13 @@ TEST(Schlick, ExactAtTheEndsLargestErrorInBetween) {
 
 TEST(Bend, MirrorAndSnell) {
   const Vec2 normal{0, 1};
-  const double a = 35 * kPi / 180;
+  const double a = 35 * std::numbers::pi / 180;
   const Vec2 in{std::sin(a), -std::cos(a)};
   const Bend glass = refract_or_reflect(in, normal, 1.0, 1.5);
   EXPECT_TRUE(glass.refracted);
-  EXPECT_NEAR(std::asin(glass.direction.x) * 180 / kPi, *refraction_angle(1.0, 1.5, 35), 1e-12);
+  EXPECT_NEAR(std::asin(glass.direction.x) * 180 / std::numbers::pi, *refraction_angle(1.0, 1.5, 35), 1e-12);
   EXPECT_NEAR(std::hypot(glass.direction.x, glass.direction.y), 1, 1e-15);
-  const double steep = 60 * kPi / 180;
+  const double steep = 60 * std::numbers::pi / 180;
   const Bend mirror = refract_or_reflect({std::sin(steep), -std::cos(steep)}, normal, 1.5, 1.0);
   EXPECT_FALSE(mirror.refracted);
   EXPECT_NEAR(mirror.direction.x, std::sin(steep), 1e-15);  // β = α
@@ -210,9 +209,9 @@ TEST(Prism, MinimumDeviation) {
   const std::vector<Vec2> prism = {{-1, 0}, {1, 0}, {0, s}};
   for (double n : {1.5, 1.7847, 1.333}) {
     const double apex = 60;
-    const double incidence = std::asin(n * sin_deg(apex / 2)) * 180 / kPi;
+    const double incidence = std::asin(n * sin_deg(apex / 2)) * 180 / std::numbers::pi;
     // Left face: outward normal at 150°; the incoming direction makes `incidence` with its inverse.
-    const double heading = (-30 + incidence) * kPi / 180;  // the inverse normal points at -30°
+    const double heading = (-30 + incidence) * std::numbers::pi / 180;  // the inverse normal points at -30°
     const Vec2 d{std::cos(heading), std::sin(heading)};
     const Vec2 hit{-0.5, s / 2};
     const RayPath path = trace_through_polygon(prism, 1.0, n, {hit.x - 2 * d.x, hit.y - 2 * d.y}, d);
@@ -221,7 +220,8 @@ TEST(Prism, MinimumDeviation) {
     EXPECT_EQ(path.internal_reflections, 0);
     EXPECT_NEAR(path.points[1].y, path.points[2].y, 1e-12) << "parallel to the base inside";
     const double deviation = -angle_between(d, path.exit_direction);
-    EXPECT_NEAR(std::sin((apex + deviation) / 2 * kPi / 180) / std::sin(apex / 2 * kPi / 180), n, 1e-12);
+    EXPECT_NEAR(std::sin((apex + deviation) / 2 * std::numbers::pi / 180) / std::sin(apex / 2 * std::numbers::pi / 180),
+                n, 1e-12);
   }
 }
 
@@ -230,7 +230,7 @@ TEST(Prism, TotalInternalReflectionAtTheSecondFace) {
   // angle 34.0°; the ray is reflected down to the base and leaves there.
   const double s = std::sqrt(3.0);
   const std::vector<Vec2> prism = {{-1, 0}, {1, 0}, {0, s}};
-  const double heading = (-30 + 50) * kPi / 180;
+  const double heading = (-30 + 50) * std::numbers::pi / 180;
   const Vec2 d{std::cos(heading), std::sin(heading)};
   const RayPath path = trace_through_polygon(prism, 1.0, 1.79, {-0.5 - 2 * d.x, s / 2 - 2 * d.y}, d);
   EXPECT_EQ(path.internal_reflections, 1);
