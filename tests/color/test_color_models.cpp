@@ -114,47 +114,29 @@ TEST(Cmyk, KEqualsOneIsBlack) {
 }
 
 // Every 8-bit colour through a model and back: the same bytes (the issue allows one step; none is
-// needed) and the largest difference before rounding.
+// needed). The largest difference before rounding is recorded.
 template <typename Forward, typename Back>
-double all_colours_round_trip(Forward forward, Back back, long* off_by_a_step) {
+void expect_all_colours_round_trip(Forward forward, Back back) {
   double largest = 0;
-  *off_by_a_step = 0;
+  long off_by_a_step = 0;
   for (int r = 0; r < 256; ++r) {
     for (int g = 0; g < 256; ++g) {
       for (int b = 0; b < 256; ++b) {
         const Rgb in = from_bytes({r, g, b});
         const Rgb out = back(forward(in));
         largest = std::max({largest, std::fabs(out.r - in.r), std::fabs(out.g - in.g), std::fabs(out.b - in.b)});
-        *off_by_a_step += !same_bytes(to_bytes(out), {r, g, b});
+        off_by_a_step += !same_bytes(to_bytes(out), {r, g, b});
       }
     }
   }
-  return largest;
+  EXPECT_EQ(off_by_a_step, 0);
+  EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
+  ::testing::Test::RecordProperty("largest_difference_steps", short_number(largest * 255));
 }
 
-TEST(RoundTrip, AllColoursThroughHsv) {
-  long off = 0;
-  const double largest = all_colours_round_trip(rgb_to_hsv, hsv_to_rgb, &off);
-  EXPECT_EQ(off, 0);
-  EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
-  RecordProperty("largest_difference_steps", short_number(largest * 255));
-}
-
-TEST(RoundTrip, AllColoursThroughCmyk) {
-  long off = 0;
-  const double largest = all_colours_round_trip(rgb_to_cmyk, cmyk_to_rgb, &off);
-  EXPECT_EQ(off, 0);
-  EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
-  RecordProperty("largest_difference_steps", short_number(largest * 255));
-}
-
-TEST(RoundTrip, AllColoursThroughLab) {
-  long off = 0;
-  const double largest = all_colours_round_trip(rgb_to_lab, lab_to_rgb, &off);
-  EXPECT_EQ(off, 0);
-  EXPECT_LT(largest * 255, 1e-9) << "largest difference " << largest * 255 << " steps";
-  RecordProperty("largest_difference_steps", short_number(largest * 255));
-}
+TEST(RoundTrip, AllColoursThroughHsv) { expect_all_colours_round_trip(rgb_to_hsv, hsv_to_rgb); }
+TEST(RoundTrip, AllColoursThroughCmyk) { expect_all_colours_round_trip(rgb_to_cmyk, cmyk_to_rgb); }
+TEST(RoundTrip, AllColoursThroughLab) { expect_all_colours_round_trip(rgb_to_lab, lab_to_rgb); }
 
 // What a student pipes back in: the printed numbers, parsed again, give the same bytes.
 TEST(RoundTrip, PrintedValuesGiveTheSameBytes) {

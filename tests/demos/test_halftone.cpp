@@ -14,11 +14,8 @@
 namespace {
 
 using cglab::testing::DemoHarness;
+using cglab::testing::window_pixel;
 constexpr int kSize = 256;
-
-const std::uint8_t* window_pixel(const cglab::Image& image, int x, int y) {
-  return image.pixel(x, image.height - 1 - y);
-}
 
 TEST(Halftone, PatternsHaveNSquaredPlusOneLevelsWithExactMeans) {
   for (int n = 1; n <= 8; ++n) {

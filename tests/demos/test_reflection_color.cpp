@@ -12,11 +12,8 @@
 namespace {
 
 using cglab::testing::DemoHarness;
+using cglab::testing::window_pixel;
 constexpr int kSize = 256;
-
-const std::uint8_t* window_pixel(const cglab::Image& image, int x, int y) {
-  return image.pixel(x, image.height - 1 - y);
-}
 
 TEST(ReflectionColor, SphereFacingTheLightIsLightTimesReflection) {
   for (const char* variant : {"white_light", "red_light", "green_light", "yellow_light", "dim_white"}) {

@@ -67,4 +67,9 @@ class DemoHarness {
   std::unique_ptr<FrameRunner> runner_;
 };
 
+// The pixel at GL window coordinates (x, y), y up from the bottom row, of a frame read back top row first.
+inline const std::uint8_t* window_pixel(const Image& image, int x, int y) {
+  return image.pixel(x, image.height - 1 - y);
+}
+
 }  // namespace cglab::testing
