@@ -209,6 +209,16 @@ class ReflectionColor final : public cglab::Demo {
     return m;
   }
 
+  // The spheres' slices: GL lights per vertex, so a coarser mesh is faster and further from the
+  // finest one (128 slices), in the shading between the vertices and along the outline.
+  void bench(cglab::BenchRunner& runner) override {
+    const cglab::BenchSample reference = runner.measure({{"tessellation", "128"}, {"labels", "off"}});
+    for (const char* slices : {"8", "12", "16", "24", "32", "48", "64", "96", "128"}) {
+      runner.row("tessellation", slices, runner.measure({{"tessellation", slices}, {"labels", "off"}}),
+                 reference.image);
+    }
+  }
+
  private:
   void label(const cglab::Frame& f, const std::vector<Surface>& s, const std::array<double, 3>& l) {
     const int t = text_pixels(f.height);
