@@ -14,6 +14,7 @@ set xlabel "slices per sphere"
 set logscale x 2
 set ylabel "ms per frame (median, glFinish after each)"
 set y2label "RMS error against 128 slices (LSB of 255)"
+set logscale y
 set ytics nomirror
 set y2tics
 set grid
