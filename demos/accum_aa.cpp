@@ -14,6 +14,7 @@
 // glPixelZoom), where the staircase of one image turns into steps of coverage.
 #include <cmath>
 #include <glm/glm.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,7 @@ glm::dvec2 window_of(const glm::dvec3& point, int width, int height) {
 // The card's corners in the scene, counter-clockwise from the lower left before the tilt.
 std::vector<glm::dvec3> card_corners() {
   std::vector<glm::dvec3> corners;
-  const double a = kCardTilt * 3.14159265358979323846 / 180;
+  const double a = kCardTilt * std::numbers::pi / 180;
   for (const auto& [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
     const double x = u * kCardHalf, y = v * kCardHalf;
     corners.push_back({kCardX + x * std::cos(a) - y * std::sin(a), kCardY + x * std::sin(a) + y * std::cos(a), kCardZ});

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/glm.hpp>
+#include <numbers>
 #include <string>
 
 #include "accum/scene_kit.h"
@@ -25,7 +26,6 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kBlades = 3, kReferencePasses = 1024;
 constexpr double kHubRadius = 0.08, kBladeInner = 0.06, kBladeOuter = 0.6, kBladeHalfWidth = 0.055;
 constexpr double kScaleRadius = 0.67;  // the static angle scale around the fan
@@ -45,7 +45,7 @@ void draw_static() {
   glBegin(GL_LINES);
   glColor3f(0.85f, 0.87f, 0.9f);
   for (int deg = 0; deg < 360; deg += 30) {
-    const double a = (deg + 90) * kPi / 180, inner = deg == 0 ? kScaleRadius - 0.03 : kScaleRadius;
+    const double a = (deg + 90) * std::numbers::pi / 180, inner = deg == 0 ? kScaleRadius - 0.03 : kScaleRadius;
     glVertex3d(kHub.x + inner * std::cos(a), kHub.y + inner * std::sin(a), -0.5);
     glVertex3d(kHub.x + (kScaleRadius + 0.05) * std::cos(a), kHub.y + (kScaleRadius + 0.05) * std::sin(a), -0.5);
   }
@@ -158,7 +158,7 @@ class MotionBlur final : public cglab::accum::AccumScene {
       glLineWidth(2);
       glBegin(GL_LINE_STRIP);
       for (int s = 0; s <= 32; ++s) {
-        const double a = (from + (to - from) * s / 32 + 90) * kPi / 180, r = kScaleRadius + 0.08;
+        const double a = (from + (to - from) * s / 32 + 90) * std::numbers::pi / 180, r = kScaleRadius + 0.08;
         glVertex2d(kHub.x + r * std::cos(a), kHub.y + r * std::sin(a));
       }
       glEnd();

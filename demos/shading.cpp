@@ -32,7 +32,6 @@ namespace {
 
 using cglab::ParamSpec;
 using cglab::ParamValues;
-constexpr double kPi = 3.14159265358979323846;
 
 // The object's centre in eye coordinates, in front of the eye at the origin (glOrtho depths 1..20).
 constexpr double kObjectZ = -5;

@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,7 @@ const Box kBoxes[] = {{{0, 1.1, 0}, {0.5, 0.5, 0.5}, 30, 0.35f, 0.55f, 0.9f},
 
 std::array<glm::dvec3, 8> corners(const Box& box) {
   std::array<glm::dvec3, 8> c;
-  const double a = box.yaw * 3.14159265358979323846 / 180;
+  const double a = box.yaw * std::numbers::pi / 180;
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 l{(i & 1 ? 1 : -1) * box.half.x, (i & 2 ? 1 : -1) * box.half.y, (i & 4 ? 1 : -1) * box.half.z};
     c[i] = box.centre + glm::dvec3{l.x * std::cos(a) + l.z * std::sin(a), l.y, -l.x * std::sin(a) + l.z * std::cos(a)};
@@ -118,8 +119,7 @@ void use_camera(int width, int height) {
 
 // Window coordinates (pixels, y up) of a scene point.
 glm::dvec2 window_of(const glm::dvec3& p, int width, int height) {
-  const glm::dmat4 projection =
-      glm::perspective(kFovY * 3.14159265358979323846 / 180, double(width) / height, kNear, kFar);
+  const glm::dmat4 projection = glm::perspective(kFovY * std::numbers::pi / 180, double(width) / height, kNear, kFar);
   const glm::dvec4 clip = projection * glm::lookAt(kEye, kLookAt, glm::dvec3{0, 1, 0}) * glm::dvec4(p, 1);
   return {(clip.x / clip.w + 1) / 2 * width, (clip.y / clip.w + 1) / 2 * height};
 }

@@ -1,6 +1,7 @@
 #include "accum/jitter_view.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "backends/gl.h"
 
@@ -19,7 +20,7 @@ void jittered_frustum(double left, double right, double bottom, double top, doub
 }
 
 void jittered_perspective(double fovy_degrees, double near, double far, int width, int height, const Jitter& j) {
-  const double top = near * std::tan(fovy_degrees * 3.14159265358979323846 / 360);
+  const double top = near * std::tan(fovy_degrees * std::numbers::pi / 360);
   const double right = top * width / height;
   jittered_frustum(-right, right, -top, top, near, far, width, height, j);
 }

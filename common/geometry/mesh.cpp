@@ -1,12 +1,11 @@
 #include "geometry/mesh.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace cglab {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void add_vertex(Mesh& mesh, double x, double y, double z, double nx, double ny, double nz) {
   mesh.positions.insert(mesh.positions.end(), {GLfloat(x), GLfloat(y), GLfloat(z)});
@@ -17,10 +16,10 @@ void add_vertex(Mesh& mesh, double x, double y, double z, double nx, double ny, 
 
 Mesh sphere_mesh(int slices, int stacks, double open_degrees) {
   Mesh mesh;
-  const double first_polar = open_degrees * kPi / 180;
+  const double first_polar = open_degrees * std::numbers::pi / 180;
   const auto point = [&](int slice, int stack) {
-    const double polar = first_polar + (kPi - first_polar) * stack / stacks;  // from +y
-    const double around = 2 * kPi * slice / slices;
+    const double polar = first_polar + (std::numbers::pi - first_polar) * stack / stacks;  // from +y
+    const double around = 2 * std::numbers::pi * slice / slices;
     const double x = std::sin(polar) * std::sin(around);
     const double y = std::cos(polar);
     const double z = std::sin(polar) * std::cos(around);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 
 #include "reference/lighting_model.h"
 
@@ -51,7 +52,7 @@ std::vector<glm::dvec3> vertex_normals(const IndexedMesh& mesh, double crease_de
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (int v : mesh.triangles[f]) around[filled[v]++] = int(f);
   }
-  const double min_cosine = std::cos(crease_degrees * 3.14159265358979323846 / 180) - kCreaseSlack;
+  const double min_cosine = std::cos(crease_degrees * std::numbers::pi / 180) - kCreaseSlack;
   std::vector<glm::dvec3> normals;
   normals.reserve(mesh.triangles.size() * 3);
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {

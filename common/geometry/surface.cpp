@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <unordered_map>
 
 #include "core/errors.h"
@@ -10,8 +11,6 @@
 namespace cglab {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The smaller root t > 0 of a t^2 + b t + c = 0 that `accept` takes, in the numerically stable form.
 template <typename Accept>
@@ -44,8 +43,8 @@ class Sphere final : public Surface {
       // j from the -y pole (0) to the +y pole (stacks), i around: counter-clockwise from outside.
       if (j == 0) return glm::dvec3(0, -1, 0);
       if (j == stacks) return glm::dvec3(0, 1, 0);
-      const double polar = kPi * (1 - double(j) / stacks);  // from +y
-      const double around = 2 * kPi * (i % slices) / slices;
+      const double polar = std::numbers::pi * (1 - double(j) / stacks);  // from +y
+      const double around = 2 * std::numbers::pi * (i % slices) / slices;
       return glm::dvec3(std::sin(polar) * std::sin(around), std::cos(polar), std::sin(polar) * std::cos(around));
     });
   }
@@ -66,7 +65,7 @@ class Torus final : public Surface {
   IndexedMesh tessellate(int tessellation) const override {
     const int ring = tessellation, tube = std::max(3, tessellation / 2);
     return grid_mesh(ring, tube, [&](int i, int j) {
-      const double around = 2 * kPi * (i % ring) / ring, across = 2 * kPi * (j % tube) / tube;
+      const double around = 2 * std::numbers::pi * (i % ring) / ring, across = 2 * std::numbers::pi * (j % tube) / tube;
       const double distance = 1 + kTorusTube * std::cos(across);  // from the y axis
       return glm::dvec3(distance * std::sin(around), kTorusTube * std::sin(across), distance * std::cos(around));
     });

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace cglab::lighting {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSmallestDenominator = 1e-30;  // attenuation of a light at zero distance with kc = 0
 
 // x^e for x >= 0 with 0^0 = 1 (std::pow agrees; written out because it is the rule GL relies on).
@@ -40,7 +40,7 @@ glm::dvec3 direction_to_light(const Light& light, const glm::dvec3& V) {
 }
 
 // cos 90 degrees is 0 exactly here (std::cos gives 6e-17): the hemisphere includes its rim.
-double cos_cutoff(double degrees) { return degrees == 90 ? 0.0 : std::cos(degrees * kPi / 180); }
+double cos_cutoff(double degrees) { return degrees == 90 ? 0.0 : std::cos(degrees * std::numbers::pi / 180); }
 
 }  // namespace
 
@@ -105,7 +105,7 @@ double discontinuity_distance(const LightingState& state, const SurfacePoint& po
     if (light.spot_cutoff != 180) {
       const double cos_angle = glm::dot(-l, safe_normalize(light.spot_direction));
       const double angle = std::acos(std::clamp(cos_angle, -1.0, 1.0));
-      nearest = std::min(nearest, std::abs(angle - light.spot_cutoff * kPi / 180));
+      nearest = std::min(nearest, std::abs(angle - light.spot_cutoff * std::numbers::pi / 180));
     }
   }
   return nearest;

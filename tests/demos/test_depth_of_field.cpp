@@ -7,6 +7,7 @@
 //   eye offsets' extent times that factor), converted to pixels there.
 // Checked on the context's own accumulation buffer and on the emulation.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
@@ -92,7 +93,7 @@ TEST(DepthOfField, BlurGrowsWithDistanceFromTheFocalPlane) {
     jx_min = std::min<double>(jx_min, j.x);
     jx_max = std::max<double>(jx_max, j.x);
   }
-  const double pixels_per_unit = kSize / 2.0 / (focus * std::tan(kFovY / 2 * 3.14159265358979323846 / 180));
+  const double pixels_per_unit = kSize / 2.0 / (focus * std::tan(kFovY / 2 * std::numbers::pi / 180));
   for (const Pole& pole : kPoles) {
     const Profile blurred = expect_lens_average(h, image, pole);
     const Profile pin = expect_lens_average(pinhole, sharp, pole);

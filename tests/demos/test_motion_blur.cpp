@@ -4,6 +4,7 @@
 // on_blade()), on the context's own accumulation buffer and on the emulation; the static stand
 // and scale are the same as in one image; a scene that does not move is one image.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
@@ -21,7 +22,7 @@ constexpr double kEdge = 2.0 / kSize / 50;  // 1/50 pixel in scene units
 bool on_blade(glm::dvec2 p, double angle, double grow) {
   const glm::dvec2 d = p - kHub;
   for (int b = 0; b < kBlades; ++b) {
-    const double a = (angle + 90 + 360.0 * b / kBlades) * kPi / 180;
+    const double a = (angle + 90 + 360.0 * b / kBlades) * std::numbers::pi / 180;
     const double along = d.x * std::cos(a) + d.y * std::sin(a), across = -d.x * std::sin(a) + d.y * std::cos(a);
     if (along > kBladeInner - grow && along < kBladeOuter + grow && std::abs(across) < kBladeHalfWidth + grow) {
       return true;

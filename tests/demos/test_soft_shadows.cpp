@@ -5,6 +5,7 @@
 // from the hard shadow of one point. Checked for 1, 24 and 66 points, on the context's own
 // accumulation buffer and on the emulation; the stencil keeps every shadowed pixel darkened once.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
@@ -20,7 +21,7 @@ constexpr int kSize = 256;
 // misses the floor.
 bool floor_at(double x, double y, int width, int height, glm::dvec2& floor_point) {
   const glm::dmat4 inverse =
-      glm::inverse(glm::perspective(kFovY * 3.14159265358979323846 / 180, double(width) / height, kNear, kFar) *
+      glm::inverse(glm::perspective(kFovY * std::numbers::pi / 180, double(width) / height, kNear, kFar) *
                    glm::lookAt(kEye, kLookAt, glm::dvec3{0, 1, 0}));
   const glm::dvec4 far = inverse * glm::dvec4(2 * x / width - 1, 2 * y / height - 1, 1, 1);
   const glm::dvec3 dir = glm::dvec3(far) / far.w - kEye;

@@ -1,6 +1,7 @@
 // geometry/normals.h: the slide's face normal, vertex normals averaged within the crease angle,
 // zero-area triangles, and the arrays each shading method draws.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -10,10 +11,8 @@
 namespace cglab {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 double degrees_between(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180 / kPi;
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
 }
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -53,7 +52,7 @@ TEST(UnitFaceNormals, ZeroAreaTrianglesGetTheZeroVector) {
 
 // A fan of four faces around vertex 0, folded along the x axis by `fold` degrees each side.
 IndexedMesh folded_fan(double fold) {
-  const double s = std::sin(fold * kPi / 180), c = std::cos(fold * kPi / 180);
+  const double s = std::sin(fold * std::numbers::pi / 180), c = std::cos(fold * std::numbers::pi / 180);
   IndexedMesh mesh;
   mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, c, -s}, {-1, 0, 0}, {0, -c, -s}};
   mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}};

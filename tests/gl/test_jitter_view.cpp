@@ -3,6 +3,7 @@
 // pixels; an eye jitter leaves the focus plane in place and moves a point at eye distance z by
 // eye_dx·(1 - focus/z) scene units measured on the focus plane (the accFrustum idea of dof.c).
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <array>
 #include <cmath>
@@ -44,7 +45,7 @@ TEST(JitterView, PixelJitterMovesEveryDepthByThatManyPixels) {
 TEST(JitterView, EyeJitterKeepsTheFocusPlaneAndMovesOtherDepths) {
   testing::GLTestContext context(kWidth, kHeight, FramebufferNeeds{});
   const double focus = 6, eye_dx = 0.2;
-  const double focus_plane_width = 2 * focus * std::tan(kFovY * 3.14159265358979323846 / 360) * kWidth / kHeight;
+  const double focus_plane_width = 2 * focus * std::tan(kFovY * std::numbers::pi / 360) * kWidth / kHeight;
   for (const double z : {2.0, 6.0, 15.0}) {
     jittered_perspective(kFovY, 0.5, 50, kWidth, kHeight, {.focus = focus});
     const double still = window_x(0.3, z);

@@ -2,6 +2,7 @@
 // the lecture's notation against GL's equation, the degenerate inputs (never NaN), and the
 // lecture's claim that Blinn needs a higher exponent to look like Phong (about 4x).
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,8 +11,6 @@
 
 namespace cglab::lighting {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool finite(const glm::dvec4& c) {
   return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
@@ -55,7 +54,7 @@ TEST(LightingModel, AmbientIsIndependentOfDirection) {
 TEST(LightingModel, DiffuseFollowsLambertsCosineAndIgnoresTheViewer) {
   LightingState s = bare({0, 0, 1, 0});
   for (double degrees : {0.0, 30.0, 60.0, 89.0, 120.0}) {
-    const double a = degrees * kPi / 180;
+    const double a = degrees * std::numbers::pi / 180;
     const glm::dvec3 n(std::sin(a), 0, std::cos(a));
     s.model.local_viewer = false;
     const double infinite = evaluate(s, {{0.3, 0, -2}, n}).g;
@@ -112,15 +111,15 @@ TEST(LightingModel, SpotExponentCutoffAnd180) {
   s.lights[0].spot_direction = {0, 0, -1};
   s.lights[0].spot_exponent = 4;
   const auto at_angle = [&](double degrees) {
-    const double a = degrees * kPi / 180;
+    const double a = degrees * std::numbers::pi / 180;
     const glm::dvec3 p(2 * std::tan(a), 0, -2);
     return evaluate(s, {p, safe_normalize(-p)}).r;  // the normal faces the light: n.l = 1
   };
   s.lights[0].spot_cutoff = 30;
-  EXPECT_NEAR(at_angle(20), 0.8 * std::pow(std::cos(20 * kPi / 180), 4), 1e-12);
+  EXPECT_NEAR(at_angle(20), 0.8 * std::pow(std::cos(20 * std::numbers::pi / 180), 4), 1e-12);
   EXPECT_EQ(at_angle(31), 0);
   s.lights[0].spot_cutoff = 90;
-  EXPECT_NEAR(at_angle(80), 0.8 * std::pow(std::cos(80 * kPi / 180), 4), 1e-12);
+  EXPECT_NEAR(at_angle(80), 0.8 * std::pow(std::cos(80 * std::numbers::pi / 180), 4), 1e-12);
   s.lights[0].spot_cutoff = 180;  // no spot: exponent ignored
   EXPECT_NEAR(at_angle(80), 0.8, 1e-12);
   s.lights[0].spot_cutoff = 0;  // only the axis itself
