@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "geometry/normals.h"
 #include "lighting/gl_state.h"
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
@@ -154,13 +155,13 @@ struct Rendered {
 
 Rendered render(const std::string& variant, const cglab::Settings& settings = {}) {
   DemoHarness h(std::make_unique<ShadingDemo>(), variant, settings, kSize, kSize);
-  Rendered out{h.draw(), {}, lighting_state(h.params(), 0)};
+  Rendered out{h.draw(), {}, shading::lighting_state(h.params(), 0)};
   const ParamValues& p = h.params();
   const cglab::IndexedMesh mesh = cglab::make_surface(p.text("surface"))->tessellate(p.integer("tessellation"));
   const cglab::Mesh arrays =
       p.text("method") == "flat" ? cglab::flat_mesh(mesh) : cglab::smooth_mesh(mesh, p.num("crease"));
-  const cglab::Viewport viewport = layout_panels(p, kSize, kSize).front().viewport;
-  out.raster = rasterise(arrays, model_matrix(p), projection_matrix(viewport), viewport);
+  const cglab::Viewport viewport = shading::layout_panels(p, kSize, kSize).front().viewport;
+  out.raster = rasterise(arrays, shading::model_matrix(p), shading::projection_matrix(viewport), viewport);
   return out;
 }
 
@@ -175,13 +176,13 @@ TEST(Shading, TheReferenceUsesTheMatricesAndLightsGLHolds) {
       glGetDoublev(GL_PROJECTION_MATRIX, projection);
       gl = cglab::lighting::read_lighting_state();
     });
-    const glm::dmat4 m = model_matrix(h.params()),
-                     pr = projection_matrix(layout_panels(h.params(), kSize, kSize).front().viewport);
+    const glm::dmat4 m = shading::model_matrix(h.params()),
+                     pr = shading::projection_matrix(shading::layout_panels(h.params(), kSize, kSize).front().viewport);
     for (int i = 0; i < 16; ++i) {
       EXPECT_NEAR(modelview[i], (&m[0][0])[i], 1e-6) << variant;
       EXPECT_NEAR(projection[i], (&pr[0][0])[i], 1e-6) << variant;
     }
-    const auto ours = lighting_state(h.params(), 2.5);
+    const auto ours = shading::lighting_state(h.params(), 2.5);
     EXPECT_NEAR(glm::length(gl.lights[0].position - ours.lights[0].position), 0, 1e-5) << variant;
     EXPECT_NEAR(
         glm::length(glm::normalize(gl.lights[0].spot_direction) - glm::normalize(ours.lights[0].spot_direction)), 0,
@@ -286,7 +287,7 @@ TEST(Shading, TheCreaseAngleKeepsTheCubesEdges) {
 // The highlight's peak in a panel: its largest red value. The material's red is 0.25, so without
 // the white specular term red stays below 0.25 (0.1 + 1) = 70 LSB.
 int highlight_peak(const cglab::Image& image, const DemoHarness& h, int panel) {
-  const cglab::Viewport v = layout_panels(h.params(), image.width, image.height)[panel].viewport;
+  const cglab::Viewport v = shading::layout_panels(h.params(), image.width, image.height)[panel].viewport;
   int peak = 0;
   for (int y = image.height - v.y - v.height; y < image.height - v.y; ++y) {
     for (int x = v.x; x < v.x + v.width; ++x) peak = std::max(peak, int(image.pixel(x, y)[0]));
@@ -326,7 +327,7 @@ TEST(Shading, GouraudsHighlightFlickersAsTheLightMoves) {
 
 // Pixels of a panel more than 40 LSB from the exact panel's pixel at the same place.
 long far_from_exact(const cglab::Image& image, const DemoHarness& h, int panel) {
-  const auto panels = layout_panels(h.params(), image.width, image.height);
+  const auto panels = shading::layout_panels(h.params(), image.width, image.height);
   const cglab::Viewport v = panels[panel].viewport, exact = panels[3].viewport;
   long count = 0;
   for (int row = 0; row < v.height; ++row) {
@@ -406,16 +407,16 @@ double column(const cglab::Metrics& extra, const std::string& name) {
 TEST(Shading, TheBenchMeasuresEverySettingInEveryRoundAndReportsTheMetricsOfItsFrame) {
   HarnessBenchRunner runner;
   ShadingDemo().bench(runner);
-  const size_t tessellations = std::size(kBenchTessellations);
-  ASSERT_EQ(runner.rows.size(), kMethods.size() * tessellations);
-  for (const auto& [setting, rounds] : runner.measured_) EXPECT_EQ(rounds, kBenchRounds) << setting;
+  const size_t tessellations = std::size(shading::kBenchTessellations);
+  ASSERT_EQ(runner.rows.size(), shading::kMethods.size() * tessellations);
+  for (const auto& [setting, rounds] : runner.measured_) EXPECT_EQ(rounds, shading::kBenchRounds) << setting;
   for (size_t i = 0; i < runner.rows.size(); ++i) {
     const HarnessBenchRunner::Row& row = runner.rows[i];
-    const std::string& method = kMethods[i / tessellations];
-    const int tessellation = kBenchTessellations[i % tessellations];
+    const std::string& method = shading::kMethods[i / tessellations];
+    const int tessellation = shading::kBenchTessellations[i % tessellations];
     ASSERT_EQ(row.knob, method) << "rows grouped by method";
     ASSERT_EQ(row.value, std::to_string(tessellation));
-    EXPECT_EQ(row.ms_per_frame, 10.0 - (kBenchRounds - 1)) << "the fastest round";
+    EXPECT_EQ(row.ms_per_frame, 10.0 - (shading::kBenchRounds - 1)) << "the fastest round";
     const double triangles = column(row.extra, "triangles"), vertices = column(row.extra, "vertices");
     if (method == "flat") {
       EXPECT_EQ(vertices, 3 * triangles) << "a face normal per triangle: no vertex is shared";
@@ -440,9 +441,9 @@ TEST(Shading, TheBenchMeasuresEverySettingInEveryRoundAndReportsTheMetricsOfItsF
   const auto rmse = [&](int method, int step) {
     return column(runner.rows[method * tessellations + step].extra, "rmse_lsb");
   };
-  for (size_t step = 2; kBenchTessellations[step] <= HarnessBenchRunner::kRendered; ++step) {
-    EXPECT_LT(rmse(2, step), rmse(1, step)) << kBenchTessellations[step];
-    EXPECT_LT(rmse(1, step), rmse(0, step)) << kBenchTessellations[step];
+  for (size_t step = 2; shading::kBenchTessellations[step] <= HarnessBenchRunner::kRendered; ++step) {
+    EXPECT_LT(rmse(2, step), rmse(1, step)) << shading::kBenchTessellations[step];
+    EXPECT_LT(rmse(1, step), rmse(0, step)) << shading::kBenchTessellations[step];
   }
 }
 
