@@ -1,6 +1,7 @@
 # The accumulation buffer on every backend (glAccum: native where the context has one, else a
 # float32 framebuffer-object emulation behind glad's entries), the Red Book's jitter tables and
-# the jittered frustum of accpersp.c, and the scene demos' floor, caption and pass benchmark.
-add_library(cglab_accum STATIC accum_buffer.cpp jitter.cpp jitter_view.cpp scene_kit.cpp)
+# the jittered frustum of accpersp.c, the scene demos' floor, caption and pass benchmark, and the
+# table picture of the glAccum operations (accum_ops).
+add_library(cglab_accum STATIC accum_buffer.cpp jitter.cpp jitter_view.cpp scene_kit.cpp ops_table.cpp)
 cglab_layer(cglab_accum)
 target_link_libraries(cglab_accum PUBLIC cglab_app cglab_toolkit)

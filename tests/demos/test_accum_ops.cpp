@@ -5,6 +5,7 @@
 // the variants are chosen a quarter LSB or more away from a rounding tie, so both paths must hit them exactly.
 #include <gtest/gtest.h>
 
+#include "reference/accum_model.h"
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
 #define CGLAB_DEMO(DemoClass) using AccumOpsDemo = DemoClass;
@@ -12,6 +13,7 @@
 
 namespace {
 
+using cglab::accum_model::Formula;
 using cglab::testing::DemoHarness;
 constexpr int kSize = 256;
 
