@@ -1,6 +1,6 @@
 // soft_shadows on real pixels: the floor under n points of the area light is the average of n hard
 // shadows, so a floor pixel must hold ((n - k)·lit + k·shadowed)/n with k the number of light
-// points a box hides from the floor point under the pixel centre (the demo's own hidden_points:
+// points a box hides from the floor point under the pixel centre (accum/shadow_scene.h's hidden_points:
 // the convex hull of each box's corners projected from the light point). lit and shadowed are read
 // from the hard shadow of one point. Checked for 1, 24 and 66 points, on the context's own
 // accumulation buffer and on the emulation; the stencil keeps every shadowed pixel darkened once.
@@ -36,7 +36,7 @@ bool box_in_front(double x, double y) {
   for (const Box& box : kBoxes) {
     std::vector<glm::dvec2> outline;  // the box's picture: the hull of its projected corners
     for (const glm::dvec3& c : corners(box)) outline.push_back(window_of(c, kSize, kSize));
-    if (in_hull(outline, {x, y})) return true;
+    if (cglab::shadow::in_convex_hull(outline, {x, y})) return true;
   }
   return false;
 }
