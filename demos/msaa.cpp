@@ -96,12 +96,6 @@ class Msaa final : public cglab::Demo {
     return m;
   }
 
-  // 1, 2 and 4 samples through the framebuffer object, and 4 with GL_MULTISAMPLE disabled.
-  void bench(cglab::BenchRunner& runner) override {
-    for (const char* s : {"1", "2", "4"}) cglab::aa::bench_row(runner, frames_, "samples", s, {{"samples", s}});
-    cglab::aa::bench_row(runner, frames_, "samples", "4_disabled", {{"samples", "4"}, {"multisample", "off"}});
-  }
-
  private:
   std::string caption(const cglab::Frame& f, bool multisample) {
     const cglab::aa::WorkCounter& work = via_fbo_ ? msaa_.work() : direct_;

@@ -67,13 +67,6 @@ class PostAa final : public cglab::Demo {
     return m;
   }
 
-  // Without post-processing, the filter at the marked edges only, and over the whole screen.
-  void bench(cglab::BenchRunner& runner) override {
-    cglab::aa::bench_row(runner, frames_, "filter", "none", {{"view", "none"}});
-    cglab::aa::bench_row(runner, frames_, "filter", "edges_only", {{"view", "result"}, {"skip", "on"}});
-    cglab::aa::bench_row(runner, frames_, "filter", "full_screen", {{"view", "result"}, {"skip", "off"}});
-  }
-
  private:
   std::string caption(const cglab::Frame& f) const {
     if (view_ == "none") return "Ohne Anti-Aliasing: das fertige Bild";

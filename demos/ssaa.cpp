@@ -78,13 +78,6 @@ class Ssaa final : public cglab::Demo {
     return m;
   }
 
-  // Factor 1 to 8: time, error against the exact box filter, memory and fragments.
-  void bench(cglab::BenchRunner& runner) override {
-    for (int k = 1; k <= 8; ++k) {
-      cglab::aa::bench_row(runner, frames_, "factor", std::to_string(k), {{"factor", std::to_string(k)}});
-    }
-  }
-
  private:
   std::string caption(const cglab::Frame& f) {
     if (factor_ == 1) return "Ohne Anti-Aliasing: 1 Abtastwert pro Pixel";

@@ -39,21 +39,54 @@ Metrics TestFrame::error_metrics(const Image& frame) {
           {"edge_pixels", double(e.edge_pixels)}};
 }
 
-void bench_row(BenchRunner& runner, TestFrame& frames, const std::string& knob, const std::string& value,
-               Settings settings, const FramebufferNeeds* needs) {
-  settings.emplace_back("labels", "off");
-  const BenchSample sample = runner.measure(settings, needs);
-  const BoxFiltered& exact = frames.exact(sample.image.width, sample.image.height);
-  const AaError e = error_against(sample.image, exact);
-  Metrics columns{{"rmse_lsb", e.rmse_lsb}, {"edge_rmse_lsb", e.edge_rmse_lsb}, {"edge_max_error_lsb", e.edge_max_lsb}};
-  for (const char* name : {"memory_bytes", "samples_passed", "shader_invocations", "touched_pixels", "passes"}) {
-    double v = 0;
-    for (const auto& [key, value] : sample.metrics) {
-      if (key == name) v = value;
-    }
-    columns.emplace_back(name, v);
+std::vector<bool> pareto_front(const std::vector<std::pair<double, double>>& time_error) {
+  std::vector<bool> front;
+  for (const auto& [time, error] : time_error) {
+    bool dominated = false;
+    for (const auto& [t, e] : time_error) dominated |= t <= time && e <= error && (t < time || e < error);
+    front.push_back(!dominated);
   }
-  runner.row(knob, value, sample, exact.rounded(), columns);
+  return front;
+}
+
+void write_sweep(BenchRunner& runner, TestFrame& frames, const std::vector<SweepSetting>& settings, int rounds) {
+  std::vector<std::vector<double>> ms(settings.size());
+  std::vector<BenchSample> last(settings.size());
+  for (int round = 0; round < rounds; ++round) {
+    for (size_t i = 0; i < settings.size(); ++i) {
+      Settings s = settings[i].settings;
+      s.emplace_back("labels", "off");
+      last[i] = runner.measure(s);
+      ms[i].push_back(last[i].ms_per_frame);
+    }
+  }
+  std::vector<Metrics> columns(settings.size());
+  std::vector<std::pair<double, double>> time_error;
+  for (size_t i = 0; i < settings.size(); ++i) {
+    BenchSample& sample = last[i];
+    std::sort(ms[i].begin(), ms[i].end());
+    sample.ms_per_frame = ms[i][ms[i].size() / 2];
+    const AaError e = error_against(sample.image, frames.exact(sample.image.width, sample.image.height));
+    columns[i] = {{"rmse_lsb", e.rmse_lsb}, {"edge_rmse_lsb", e.edge_rmse_lsb}, {"edge_max_error_lsb", e.edge_max_lsb}};
+    for (const char* name : {"memory_bytes", "samples_passed", "shader_invocations", "touched_pixels", "passes"}) {
+      double v = 0;
+      for (const auto& [key, metric] : sample.metrics) {
+        if (key == name) v = metric;
+      }
+      columns[i].emplace_back(name, v);
+    }
+    columns[i].emplace_back("width", sample.image.width);
+    columns[i].emplace_back("height", sample.image.height);
+    columns[i].emplace_back("rounds", rounds);
+    time_error.emplace_back(sample.ms_per_frame, e.rmse_lsb);
+  }
+  const std::vector<bool> front = pareto_front(time_error);
+  for (size_t i = 0; i < settings.size(); ++i) {
+    columns[i].emplace_back("pareto", front[i] ? 1.0 : 0.0);
+    const BenchSample& sample = last[i];
+    runner.row(settings[i].knob, settings[i].value, sample,
+               frames.exact(sample.image.width, sample.image.height).rounded(), columns[i]);
+  }
 }
 
 void draw_caption(const Frame& frame, const std::string& line) {

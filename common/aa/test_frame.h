@@ -4,6 +4,8 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/demo.h"
 #include "reference/aa_test_scene.h"
@@ -28,13 +30,23 @@ class TestFrame {
   double polygon_pixels_ = 0;
 };
 
-// One row of the anti-aliasing sweeps (`make bench`): renders `settings` with labels off and writes
-// it against the exact image rounded to 8 bits (the fixed columns rms_error_lsb, max_error_lsb),
-// with the extra columns of every anti-aliasing sweep, in this order: rmse_lsb, edge_rmse_lsb,
-// edge_max_error_lsb (against the unrounded exact values), then the frame's metrics memory_bytes,
-// samples_passed, shader_invocations, touched_pixels and passes (0 where the demo reports none).
-void bench_row(BenchRunner& runner, TestFrame& frames, const std::string& knob, const std::string& value,
-               Settings settings, const FramebufferNeeds* needs = nullptr);
+// One setting of the anti-aliasing sweep (`make bench`): its CSV knob and value, and the demo's
+// parameter values for it.
+struct SweepSetting {
+  std::string knob, value;
+  Settings settings;
+};
+// For each (time, error) pair whether it is on the Pareto front: no other pair is at most as slow
+// and at most as far off, and better in one of the two.
+std::vector<bool> pareto_front(const std::vector<std::pair<double, double>>& time_error);
+// Measures every setting with labels off in `rounds` rounds, each round all settings in turn (so
+// that a change in the machine's load hits all of them alike), and writes one row per setting:
+// ms_per_frame the median of its rounds' medians; the fixed error columns against the exact image
+// rounded to 8 bits; then rmse_lsb, edge_rmse_lsb, edge_max_error_lsb (against the unrounded exact
+// values), the frame's metrics memory_bytes, samples_passed, shader_invocations, touched_pixels
+// and passes (0 where the demo reports none), the frame's width and height, rounds, and pareto:
+// 1 where (ms_per_frame, rmse_lsb) is on the Pareto front of the sweep, else 0.
+void write_sweep(BenchRunner& runner, TestFrame& frames, const std::vector<SweepSetting>& settings, int rounds);
 
 // The scene leaves the lowest 8 % of the frame to the background: the caption stands there, one
 // line, white on a dark box, so that it hides nothing of the scene.
