@@ -11,13 +11,12 @@
 // and B each through its own glColorMask pass. Below the 1:1 rows, glPixelZoom + glCopyPixels
 // magnify the left end of the dithered row.
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <vector>
 
 #include "app/demo.h"
-#include "color/color_models.h"
 #include "color/halftone.h"
+#include "color/halftone_picture.h"
 #include "toolkit/readback.h"
 #include "toolkit/text.h"
 #include "toolkit/view.h"
@@ -25,45 +24,10 @@
 namespace {
 
 namespace halftone = cglab::halftone;
+using cglab::color::Rect;
+using cglab::color::text_pixels;
 using cglab::text::Align;
-
-int text_pixels(int height) { return std::clamp(height / 22, 10, 28); }
-
-struct Rect {
-  int x, y, width, height;  // window pixels, y up
-};
-
-// --- patterns ---------------------------------------------------------------------------------
-
-// The n²+1 tiles in a grid, each a whole number of (zoomed) cells so that its mean is exactly k/n².
-struct PatternGrid {
-  int n, zoom, columns, side, gap;
-  Rect tile(int k, int width, int height, int text_px) const {
-    const int rows = (n * n + 1 + columns - 1) / columns;
-    const int grid_w = columns * side + (columns - 1) * gap, grid_h = rows * (side + gap + text_px);
-    const int left = (width - grid_w) / 2, top = height - 2 * text_px - (height - 2 * text_px - grid_h) / 2;
-    const int row = k / columns, column = k % columns;
-    return {left + column * (side + gap), top - row * (side + gap + text_px) - side, side, side};
-  }
-};
-
-// The largest tiles that fit, over every column count; where no tile of zoomed cells fits, the
-// zoom is lowered (the title names the zoom drawn).
-PatternGrid pattern_grid(int n, int zoom, int width, int height) {
-  const int t = text_pixels(height), count = n * n + 1, gap = t / 2;
-  for (int z = zoom; z >= 1; --z) {
-    PatternGrid best{n, z, 0, 0, gap};
-    for (int columns = 1; columns <= count; ++columns) {
-      const int rows = (count + columns - 1) / columns;
-      const int side_w = (width - t - (columns - 1) * gap) / columns;
-      const int side_h = (height - 3 * t) / rows - gap - t;
-      const int side = std::min(side_w, side_h) / (n * z) * (n * z);
-      if (side > best.side) best = {n, z, columns, side, gap};
-    }
-    if (best.side > 0) return best;
-  }
-  return {n, 1, count, n, gap};  // a window too small for any grid: one row of single cells
-}
+using namespace cglab::halftone;  // the tiles, the rows, the ramps and their checks
 
 void draw_pattern(const halftone::DitherMatrix& m, int level, const Rect& r, int zoom) {
   glColor3f(0, 0, 0);
@@ -76,60 +40,6 @@ void draw_pattern(const halftone::DitherMatrix& m, int level, const Rect& r, int
   glWindowPos2i(r.x, r.y);
   glBitmap(r.width, r.height, 0, 0, 0, 0, bits.data());
   glPopClientAttrib();
-}
-
-// --- dithering --------------------------------------------------------------------------------
-
-// Rows of the dither view: the smooth gradient, the dithered gradient at 1:1, the magnified part.
-// Heights are multiples of 8, so each row holds whole cells of every matrix.
-struct DitherLayout {
-  Rect original, dithered, magnified;
-  int zoom;
-};
-
-DitherLayout dither_layout(int width, int height, int zoom) {
-  const int t = text_pixels(height);
-  const int left = t / 2, w = width - t;
-  const int row = std::max(8, (height - 7 * t) / 3 / 8 * 8);
-  const Rect original{left, height - 2 * t - row, w, row};
-  const Rect dithered{left, original.y - 2 * t - row, w, row};
-  const Rect magnified{left, dithered.y - 2 * t - row, w / zoom * zoom, row / zoom * zoom};
-  return {original, dithered, magnified, zoom};
-}
-
-// The gradient: intensity rises from 0 to 1 across the row, sampled at pixel centres.
-double gradient_at(const Rect& r, int x) { return (x - r.x + 0.5) / r.width; }
-
-struct ColourRamp {
-  cglab::color::Rgb from, to;
-  double channel(int c, double t) const {
-    const double a[3] = {from.r, from.g, from.b}, b[3] = {to.r, to.g, to.b};
-    return a[c] + (b[c] - a[c]) * t;
-  }
-};
-constexpr ColourRamp kGrey{{0, 0, 0}, {1, 1, 1}};
-constexpr ColourRamp kColour{{0.05, 0.15, 0.6}, {1, 0.75, 0.1}};  // deep blue to orange
-
-// The runs of columns of one level for channel c: [x0, x1) and the level.
-struct Run {
-  int x0, x1, level;
-};
-std::vector<Run> level_runs(const Rect& r, int n, const ColourRamp& ramp, int c) {
-  std::vector<Run> runs;
-  for (int x = r.x; x < r.x + r.width; ++x) {
-    const int k = halftone::level_of(ramp.channel(c, gradient_at(r, x)), n);
-    if (runs.empty() || runs.back().level != k) {
-      runs.push_back({x, x + 1, k});
-    } else {
-      runs.back().x1 = x + 1;
-    }
-  }
-  return runs;
-}
-
-// What the CPU model says pixel (x, y) of the dithered row holds in channel c: 0 or 255.
-int dithered_model(const halftone::DitherMatrix& m, const Rect& r, const ColourRamp& ramp, int c, int x, int y) {
-  return m.lit(halftone::level_of(ramp.channel(c, gradient_at(r, x)), m.n), x, y) ? 255 : 0;
 }
 
 class Halftone final : public cglab::Demo {
@@ -183,16 +93,29 @@ class Halftone final : public cglab::Demo {
     }
   }
 
+  // The patterns: n²+1 distinct means, each k/n², every pixel as modelled. The dither: the row
+  // pixel for pixel against the model, its local mean against the gradient.
   cglab::Metrics metrics(const cglab::Frame& f) override {
+    const cglab::ParamValues& p = f.params;
     const cglab::Image image = cglab::read_frame(f.width, f.height);
-    return f.params.text("view") == "patterns" ? pattern_metrics(f, image) : dither_metrics(f, image);
+    if (p.text("view") == "patterns") {
+      const int n = p.integer("n");
+      const PatternCheck c = check_patterns(image, n, p.integer("zoom"));
+      return {{"levels", n * n + 1.0},
+              {"distinct_pattern_means", c.distinct_means},
+              {"pattern_mean_max_error", c.mean_max_error},
+              {"pixels_not_as_modelled", double(c.pixels_not_as_modelled)}};
+    }
+    const int n = p.choice_value("matrix");
+    const DitherCheck c = check_dither(image, n, p.text("gradient") == "colour" ? kColour : kGrey, p.integer("zoom"));
+    return {{"levels", n * n + 1.0},
+            {"local_mean_max_error", c.local_mean_max_error},
+            {"local_mean_window_columns", double(c.window_columns)},
+            {"quantisation_bound", 0.5 / (n * n)},
+            {"pixels_not_as_modelled", double(c.pixels_not_as_modelled)}};
   }
 
  private:
-  static const std::uint8_t* at(const cglab::Image& image, int x, int y) {  // window y up
-    return image.pixel(x, image.height - 1 - y);
-  }
-
   void draw_patterns(const cglab::Frame& f) {
     const cglab::ParamValues& p = f.params;
     const int n = p.integer("n"), zoom = p.integer("zoom"), t = text_pixels(f.height);
@@ -268,70 +191,6 @@ class Halftone final : public cglab::Demo {
       cglab::text::draw(matrix + ", 1:1", d.x, d.y + d.height + t / 3, s);
       cglab::text::draw("its left end ×" + std::to_string(l.zoom), z.x, z.y + z.height + t / 3, s);
     }
-  }
-
-  cglab::Metrics pattern_metrics(const cglab::Frame& f, const cglab::Image& image) {
-    const cglab::ParamValues& p = f.params;
-    const int n = p.integer("n"), zoom = p.integer("zoom"), t = text_pixels(f.height);
-    const halftone::DitherMatrix m = halftone::dither_matrix(n);
-    const PatternGrid grid = pattern_grid(n, zoom, f.width, f.height);
-    double worst = 0;
-    long wrong_pixels = 0;
-    std::vector<double> means;
-    for (int k = 0; k <= n * n; ++k) {
-      const Rect r = grid.tile(k, f.width, f.height, t);
-      if (r.x < 0 || r.y < 0 || r.x + r.width > f.width || r.y + r.height > f.height) continue;  // a frame too small
-      long lit = 0;
-      for (int y = r.y; y < r.y + r.height; ++y) {
-        for (int x = r.x; x < r.x + r.width; ++x) {
-          const int v = at(image, x, y)[0];
-          lit += v == 255;
-          wrong_pixels += v != (m.lit(k, (x - r.x) / grid.zoom, (y - r.y) / grid.zoom) ? 255 : 0);
-        }
-      }
-      const double mean = double(lit) / (double(r.width) * r.height);
-      worst = std::max(worst, std::abs(mean - double(k) / (n * n)));
-      means.push_back(mean);
-    }
-    std::sort(means.begin(), means.end());
-    const double distinct = double(std::unique(means.begin(), means.end()) - means.begin());
-    return {{"levels", n * n + 1.0},
-            {"distinct_pattern_means", distinct},
-            {"pattern_mean_max_error", worst},
-            {"pixels_not_as_modelled", double(wrong_pixels)}};
-  }
-
-  // The dithered row against the CPU model, pixel by pixel, and its local mean against the
-  // gradient: windows of 4n columns (whole cells), the row's full height.
-  cglab::Metrics dither_metrics(const cglab::Frame& f, const cglab::Image& image) {
-    const cglab::ParamValues& p = f.params;
-    const int n = p.choice_value("matrix");
-    const halftone::DitherMatrix m = halftone::dither_matrix(n);
-    const ColourRamp& ramp = p.text("gradient") == "colour" ? kColour : kGrey;
-    Rect d = dither_layout(f.width, f.height, p.integer("zoom")).dithered;
-    if (d.y < 0 || d.width <= 0) d.height = 0;  // a frame too small for the row: nothing to compare
-    long wrong_pixels = 0;
-    double worst_local = 0;
-    const int window = 4 * std::max(n, 2);
-    for (int c = 0; c < 3; ++c) {
-      for (int x0 = (d.x + n - 1) / n * n; x0 + window <= d.x + d.width; x0 += n) {
-        double lit = 0, wanted = 0;
-        for (int x = x0; x < x0 + window; ++x) {
-          wanted += ramp.channel(c, gradient_at(d, x)) * d.height;
-          for (int y = d.y; y < d.y + d.height; ++y) lit += at(image, x, y)[c] / 255.0;
-        }
-        worst_local = std::max(worst_local, std::abs(lit - wanted) / (double(window) * d.height));
-      }
-      for (int y = d.y; y < d.y + d.height; ++y) {
-        for (int x = d.x; x < d.x + d.width; ++x)
-          wrong_pixels += at(image, x, y)[c] != dithered_model(m, d, ramp, c, x, y);
-      }
-    }
-    return {{"levels", n * n + 1.0},
-            {"local_mean_max_error", worst_local},
-            {"local_mean_window_columns", double(window)},
-            {"quantisation_bound", 0.5 / (n * n)},
-            {"pixels_not_as_modelled", double(wrong_pixels)}};
   }
 };
 
