@@ -4,6 +4,7 @@
 // numbers in the variant texts are the metrics'.
 #include <gtest/gtest.h>
 
+#include "color/color_models.h"
 #include "support/demo_harness.h"
 #undef CGLAB_DEMO
 #define CGLAB_DEMO(DemoClass) using OpticsDemo = DemoClass;
