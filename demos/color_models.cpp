@@ -10,79 +10,30 @@
 //
 // The swatch view works the slide's example H = 60°, S = 1, V = 0.5 through the lecture's steps,
 // and `--convert MODEL=a,b,c[,d]` prints any colour in every model (the same code).
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdint>
-#include <numbers>
 #include <ostream>
 #include <string>
-#include <vector>
 
 #include "app/demo.h"
 #include "color/color_models.h"
+#include "color/model_pictures.h"
+#include "toolkit/labels.h"
 #include "toolkit/readback.h"
-#include "toolkit/text.h"
 #include "toolkit/view.h"
 
 namespace {
 
 namespace color = cglab::color;
+using namespace cglab::color;  // the models' geometry and colours (color/model_pictures.h)
 
-struct Vec3 {
-  double x, y, z;
-};
-
-// The 3D models' view: glOrtho over x in [-aspect, aspect], y and z in [-1, 1]·(1, 3), the model
-// turned by rot_x about x after rot_y about y. The same transform on the CPU places the labels
-// and takes pixels back to model coordinates.
-struct OrbitView {
-  int width, height;
-  double rot_x, rot_y;  // degrees
-  double aspect() const { return double(width) / height; }
-
-  void use() const {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-aspect(), aspect(), -1, 1, -3, 3);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glRotated(rot_x, 1, 0, 0);
-    glRotated(rot_y, 0, 1, 0);
-  }
-  Vec3 eye_of(Vec3 m) const {
-    const double cy = std::cos(rot_y * std::numbers::pi / 180), sy = std::sin(rot_y * std::numbers::pi / 180);
-    const double cx = std::cos(rot_x * std::numbers::pi / 180), sx = std::sin(rot_x * std::numbers::pi / 180);
-    const Vec3 a{cy * m.x + sy * m.z, m.y, -sy * m.x + cy * m.z};
-    return {a.x, cx * a.y - sx * a.z, sx * a.y + cx * a.z};
-  }
-  Vec3 model_of(Vec3 e) const {
-    const double cy = std::cos(rot_y * std::numbers::pi / 180), sy = std::sin(rot_y * std::numbers::pi / 180);
-    const double cx = std::cos(rot_x * std::numbers::pi / 180), sx = std::sin(rot_x * std::numbers::pi / 180);
-    const Vec3 a{e.x, cx * e.y + sx * e.z, -sx * e.y + cx * e.z};
-    return {cy * a.x - sy * a.z, a.y, sy * a.x + cy * a.z};
-  }
-  // Window pixels (y up) and window depth 0..1.
-  Vec3 window_of(Vec3 m) const {
-    const Vec3 e = eye_of(m);
-    return {(e.x / aspect() + 1) / 2 * width, (e.y + 1) / 2 * height, (-e.z / 3 + 1) / 2};
-  }
-  Vec3 model_at(double wx, double wy, double depth) const {
-    return model_of({(2 * wx / width - 1) * aspect(), 2 * wy / height - 1, -3 * (2 * depth - 1)});
-  }
-  bool faces_eye(Vec3 normal) const { return eye_of(normal).z > 1e-9; }
-};
-
-// The cube around the origin, kCubeSide wide; corner k has coordinates (k & 1, k >> 1 & 1, k >> 2 & 1).
-constexpr double kCubeSide = 0.85;
-Vec3 corner_coordinates(int k) { return {double(k & 1), double(k >> 1 & 1), double(k >> 2 & 1)}; }
-constexpr int kCubeFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
-
-// RGB cube: position (r, g, b) - 0.5 has colour (r, g, b). CMY cube: position (c, m, y) - 0.5 has
-// colour (1 - c, 1 - m, 1 - y), the lecture's duality.
-color::Rgb cube_colour(bool cmy, Vec3 c) {
-  if (cmy) return color::cmy_to_rgb({c.x, c.y, c.z});
-  return {c.x, c.y, c.z};
+// The view's glOrtho and rotations, as OrbitView computes them.
+void use(const OrbitView& view) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-view.aspect(), view.aspect(), -1, 1, -3, 3);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glRotated(view.rot_x, 1, 0, 0);
+  glRotated(view.rot_y, 0, 1, 0);
 }
 
 void draw_cube(bool cmy) {
@@ -96,15 +47,6 @@ void draw_cube(bool cmy) {
     }
   }
   glEnd();
-}
-
-// The hexcone: apex (black, V = 0) at y = kApex, the hexagon V = 1 at y = kTop with radius kRadius;
-// corner i has hue 60°·i, counter-clockwise seen from above.
-constexpr double kApex = -0.55, kTop = 0.5, kRadius = 0.62;
-
-Vec3 hexagon_corner(int i) {
-  const double h = 60.0 * i * std::numbers::pi / 180;
-  return {kRadius * std::cos(h), kTop, -kRadius * std::sin(h)};
 }
 
 void draw_hexcone() {
@@ -130,63 +72,7 @@ void draw_hexcone() {
   glEnd();
 }
 
-// The HSV colour of a point of the solid hexcone: V from the height, then H and S from where the
-// point lies in the hexagon of that height (S = 1 on its rim).
-color::Rgb hexcone_colour(Vec3 p) {
-  const double v = std::clamp((p.y - kApex) / (kTop - kApex), 0.0, 1.0);
-  if (v <= 0) return {0, 0, 0};
-  const double qx = p.x / (kRadius * v), qy = -p.z / (kRadius * v);  // unit hexagon, y = hue 90°
-  double angle = std::atan2(qy, qx) * 180 / std::numbers::pi;
-  if (angle < 0) angle += 360;
-  const int sector = std::min(int(angle / 60), 5);
-  const double mid = (60.0 * sector + 30) * std::numbers::pi / 180;
-  const double s = std::min(1.0, (qx * std::cos(mid) + qy * std::sin(mid)) / std::cos(std::numbers::pi / 6));
-  if (s <= 0) return {v, v, v};
-  // Where the point's ray meets the rim: t from corner `sector` to the next.
-  const double c0 = 60.0 * sector * std::numbers::pi / 180, c1 = 60.0 * (sector + 1) * std::numbers::pi / 180;
-  const double rx = qx / s - std::cos(c0), ry = qy / s - std::sin(c0);
-  const double t = std::clamp(rx * (std::cos(c1) - std::cos(c0)) + ry * (std::sin(c1) - std::sin(c0)), 0.0, 1.0);
-  return color::hsv_to_rgb({60.0 * (sector + t), s, v});
-}
-
-// The L*a*b* slice: a* to the right, b* up, each over [-kLabRange, kLabRange].
-constexpr double kLabRange = 110;
-
-struct PixelRect {
-  int x, y, width, height;  // window pixels, y up
-  bool contains(int px, int py) const { return px >= x && px < x + width && py >= y && py < y + height; }
-};
-
-// The slice's square: the largest that leaves room for the title above and the axis labels.
-PixelRect lab_square(int width, int height, int text_px) {
-  const int margin = 3 * text_px;
-  const int side = std::max(8, std::min(width - 2 * margin, height - 3 * margin - text_px));
-  return {(width - side) / 2, margin, side, side};
-}
-
-double lab_axis(double fraction) { return -kLabRange + 2 * kLabRange * fraction; }
-
-// Grid vertex (i, j) of `cells`, and whether each cell is drawn: all four corners inside sRGB.
-struct LabGrid {
-  int cells;
-  std::vector<color::Rgb> vertex;  // (cells+1)² colours, row by row from the bottom
-  std::vector<bool> inside;        // (cells+1)² in-gamut flags
-  LabGrid(double lightness, int cells_) : cells(cells_) {
-    for (int j = 0; j <= cells; ++j) {
-      for (int i = 0; i <= cells; ++i) {
-        const color::Rgb c = color::lab_to_rgb({lightness, lab_axis(double(i) / cells), lab_axis(double(j) / cells)});
-        vertex.push_back(c);
-        inside.push_back(color::in_gamut(c));
-      }
-    }
-  }
-  bool cell_drawn(int i, int j) const {
-    auto at = [&](int a, int b) { return inside[size_t(b) * (cells + 1) + a]; };
-    return at(i, j) && at(i + 1, j) && at(i + 1, j + 1) && at(i, j + 1);
-  }
-};
-
-void draw_lab_grid(const LabGrid& grid, const PixelRect& r) {
+void draw_lab_grid(const LabGrid& grid, const Rect& r) {
   glBegin(GL_QUADS);
   for (int j = 0; j < grid.cells; ++j) {
     for (int i = 0; i < grid.cells; ++i) {
@@ -199,31 +85,6 @@ void draw_lab_grid(const LabGrid& grid, const PixelRect& r) {
     }
   }
   glEnd();
-}
-
-// The slide's example (or any H, S, V) worked through the lecture's steps, with the calculator's lines.
-std::vector<std::string> swatch_lines(const color::Hsv& hsv) {
-  const color::HsvSteps s = color::hsv_steps(hsv);
-  auto n = [](double v) { return color::format_decimal(v, 4); };
-  const color::AllModels all = color::all_models(s.rgb);
-  return {"H = " + n(hsv.h) + "°, S = " + n(hsv.s) + ", V = " + n(hsv.v),
-          "C = V·S = " + n(s.c),
-          "X = C·(1 − |(H/60°) mod 2 − 1|) = " + n(s.x),
-          "m = V − C = " + n(s.m),
-          "(R′, G′, B′) = (" + n(s.primed.r) + ", " + n(s.primed.g) + ", " + n(s.primed.b) + ")",
-          "(R, G, B)·255 = (" + n(s.rgb.r * 255) + ", " + n(s.rgb.g * 255) + ", " + n(s.rgb.b * 255) + ")",
-          "rounded, halves up: " + color::format_rgb(all.bytes),
-          color::format_cmyk(all.cmyk),
-          color::format_hsv(all.hsv),
-          color::format_lab(all.lab)};
-}
-
-int text_pixels(int height) { return std::clamp(height / 22, 10, 28); }
-
-// Top left, the worked steps below it.
-PixelRect swatch_rect(int width, int height) {
-  const int side = std::min(width, height) / 4, margin = text_pixels(height);
-  return {margin, height - margin - side, side, side};
 }
 
 class ColorModels final : public cglab::Demo {
@@ -285,39 +146,37 @@ class ColorModels final : public cglab::Demo {
   void draw(const cglab::Frame& f) override {
     const cglab::ParamValues& p = f.params;
     const std::string& model = p.text("model");
-    labels_.clear();
-    text_px_ = text_pixels(f.height);
-    frame_width_ = f.width;
+    labels_.begin(text_pixels(f.height), f.width);
     glClearColor(0.12f, 0.12f, 0.12f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glShadeModel(GL_SMOOTH);  // GL interpolates the vertex colours across each face
     if (model == "rgb_cube" || model == "cmy_cube") {
       const OrbitView view = orbit(f);
-      view.use();
+      use(view);
       glEnable(GL_DEPTH_TEST);
       draw_cube(model == "cmy_cube");
       glDisable(GL_DEPTH_TEST);
-      if (p.on("labels")) label_cube(view, model == "cmy_cube");
+      if (p.on("labels")) draw_labels(cube_labels(view, model == "cmy_cube", labels_.pixels()));
     } else if (model == "hsv_hexcone") {
       const OrbitView view = orbit(f);
-      view.use();
+      use(view);
       glEnable(GL_DEPTH_TEST);
       draw_hexcone();
       glDisable(GL_DEPTH_TEST);
-      if (p.on("labels")) label_hexcone(view);
+      if (p.on("labels")) draw_labels(hexcone_labels(view, labels_.pixels()));
     } else if (model == "lab_slice") {
       cglab::use_pixel_ortho(f.width, f.height);
-      const PixelRect square = lab_square(f.width, f.height, text_px_);
+      const Rect square = lab_square(f.width, f.height, labels_.pixels());
       draw_lab_grid(LabGrid(p.num("lightness"), p.integer("cells")), square);
-      if (p.on("labels")) label_lab(square, p.num("lightness"), f.width, f.height);
+      if (p.on("labels")) draw_labels(lab_labels(square, p.num("lightness"), f.width, f.height, labels_.pixels()));
     } else {
       cglab::use_pixel_ortho(f.width, f.height);
       const color::Hsv hsv{p.num("hue"), p.num("saturation"), p.num("value")};
       const color::Rgb8 bytes = color::to_bytes(color::hsv_to_rgb(hsv));
-      const PixelRect r = swatch_rect(f.width, f.height);
+      const Rect r = swatch_rect(f.width, f.height);
       glColor3ub(GLubyte(bytes.r), GLubyte(bytes.g), GLubyte(bytes.b));  // exactly the printed bytes
       glRecti(r.x, r.y, r.x + r.width, r.y + r.height);
-      if (p.on("labels")) label_swatch(r, hsv);
+      if (p.on("labels")) draw_labels(swatch_labels(r, hsv, labels_.pixels()));
     }
   }
 
@@ -325,75 +184,8 @@ class ColorModels final : public cglab::Demo {
   // pixel centre taken back through the depth buffer to model coordinates); pixels under a label
   // are left out. The swatch: its centre pixel.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    const cglab::ParamValues& p = f.params;
-    const std::string& model = p.text("model");
-    const cglab::Image image = cglab::read_frame(f.width, f.height);
-    auto rgb_at = [&](int x, int y) { return image.pixel(x, f.height - 1 - y); };  // y up
-    const PixelRect frame{0, 0, f.width, f.height};
-    ErrorSum sum;
-    if (model == "swatch") {
-      const PixelRect r = swatch_rect(f.width, f.height);
-      const int cx = r.x + r.width / 2, cy = r.y + r.height / 2;
-      const color::HsvSteps s = color::hsv_steps({p.num("hue"), p.num("saturation"), p.num("value")});
-      const color::Rgb8 bytes = color::to_bytes(s.rgb);
-      if (!frame.contains(cx, cy)) return {{"c", s.c}, {"x", s.x}, {"m", s.m}};  // a frame too small for the swatch
-      const std::uint8_t* c = rgb_at(cx, cy);
-      return {{"swatch_r", c[0]},
-              {"swatch_g", c[1]},
-              {"swatch_b", c[2]},
-              {"expected_r", bytes.r},
-              {"expected_g", bytes.g},
-              {"expected_b", bytes.b},
-              {"c", s.c},
-              {"x", s.x},
-              {"m", s.m}};
-    }
-    if (model == "lab_slice") {
-      const PixelRect square = lab_square(f.width, f.height, text_px_);
-      const LabGrid grid(p.num("lightness"), p.integer("cells"));
-      long in_gamut = 0, undrawn = 0;
-      double a_min = 1e9, a_max = -1e9, b_min = 1e9, b_max = -1e9;  // the gamut's extent in the slice
-      for (int y = square.y; y < square.y + square.height; ++y) {
-        for (int x = square.x; x < square.x + square.width; ++x) {
-          const double u = (x + 0.5 - square.x) / square.width, v = (y + 0.5 - square.y) / square.height;
-          const color::Rgb exact = color::lab_to_rgb({p.num("lightness"), lab_axis(u), lab_axis(v)});
-          if (!color::in_gamut(exact) || !frame.contains(x, y)) continue;
-          ++in_gamut;
-          a_min = std::min(a_min, lab_axis(u)), a_max = std::max(a_max, lab_axis(u));
-          b_min = std::min(b_min, lab_axis(v)), b_max = std::max(b_max, lab_axis(v));
-          if (!grid.cell_drawn(std::min(int(u * grid.cells), grid.cells - 1),
-                               std::min(int(v * grid.cells), grid.cells - 1))) {
-            ++undrawn;
-          } else if (!under_label(x, y)) {
-            sum.add(rgb_at(x, y), color::to_bytes(exact));
-          }
-        }
-      }
-      return {{"max_error_lsb", sum.max},
-              {"mean_error_lsb", sum.mean()},
-              {"compared_pixels", double(sum.count)},
-              {"gamut_fraction", double(in_gamut) / (double(square.width) * square.height)},
-              {"in_gamut_pixels_not_drawn", double(undrawn)},
-              {"gamut_a_min", a_min},
-              {"gamut_a_max", a_max},
-              {"gamut_b_min", b_min},
-              {"gamut_b_max", b_max}};
-    }
-    const cglab::BufferValues<float> depth = cglab::read_depth(f.width, f.height);
-    const OrbitView view = orbit(f);
-    for (int y = 0; y < f.height; ++y) {
-      for (int x = 0; x < f.width; ++x) {
-        const double d = depth.at(x, y);
-        if (d >= 1 || under_label(x, y)) continue;
-        const Vec3 m = view.model_at(x + 0.5, y + 0.5, d);
-        const color::Rgb expected =
-            model == "hsv_hexcone" ? hexcone_colour(m)
-                                   : cube_colour(model == "cmy_cube",
-                                                 {m.x / kCubeSide + 0.5, m.y / kCubeSide + 0.5, m.z / kCubeSide + 0.5});
-        sum.add(rgb_at(x, y), color::to_bytes(expected));
-      }
-    }
-    return {{"max_error_lsb", sum.max}, {"mean_error_lsb", sum.mean()}, {"compared_pixels", double(sum.count)}};
+    return model_metrics(f.params, cglab::read_frame(f.width, f.height), cglab::read_depth(f.width, f.height).values,
+                         labels_.pixels(), [&](int x, int y) { return labels_.covers(x, y); });
   }
 
   // The L*a*b* grid: coarser grids are faster and further from the exact colour.
@@ -406,103 +198,21 @@ class ColorModels final : public cglab::Demo {
   }
 
  private:
-  struct ErrorSum {
-    double max = 0, total = 0;
-    long count = 0;
-    void add(const std::uint8_t* got, const color::Rgb8& want) {
-      for (const auto& [g, w] : {std::pair{got[0], want.r}, {got[1], want.g}, {got[2], want.b}}) {
-        const double e = std::abs(int(g) - w);
-        max = std::max(max, e);
-        total += e;
-      }
-      ++count;
-    }
-    double mean() const { return count ? total / (3.0 * count) : 0; }
-  };
-
   static OrbitView orbit(const cglab::Frame& f) {
     return {f.width, f.height, f.params.num("rot_x"), f.params.num("rot_y")};
   }
 
-  // Draws a label, moved inside the frame where it would stick out, and remembers its box, so
-  // that the metrics leave its pixels out.
-  void label(const std::string& text, int x, int y, cglab::text::Align align = cglab::text::Align::left) {
-    const int w = cglab::text::width(text, text_px_);
-    int left = align == cglab::text::Align::left ? x : align == cglab::text::Align::right ? x - w : x - w / 2;
-    left = std::clamp(left, 2, std::max(2, frame_width_ - 2 - w));
-    labels_.push_back({left - 2, y - cglab::text::descent(text_px_) - 2, w + 4,
-                       cglab::text::ascent(text_px_) + cglab::text::descent(text_px_) + 4});
-    cglab::text::draw(text, left, y, {.pixels = text_px_, .box_alpha = 0.55f});
-  }
-  bool under_label(int x, int y) const {
-    return std::any_of(labels_.begin(), labels_.end(), [&](const PixelRect& r) { return r.contains(x, y); });
-  }
-  void title(const std::string& text, int width, int height) {
-    label(text, width / 2, height - text_px_ - text_px_ / 3, cglab::text::Align::centre);
-  }
-
-  // A label beside a model point, pushed outwards from the projected centre.
-  void label_point(const OrbitView& view, Vec3 at, Vec3 centre, const std::string& text) {
-    const Vec3 w = view.window_of(at), c = view.window_of(centre);
-    const double dx = w.x - c.x, dy = w.y - c.y, length = std::max(1e-9, std::hypot(dx, dy));
-    const int x = int(std::lround(w.x + dx / length * text_px_ * 0.6));
-    const int y = int(std::lround(w.y + dy / length * text_px_ * 0.8 - text_px_ / 3.0));
-    const cglab::text::Align align = dx > length * 0.3    ? cglab::text::Align::left
-                                     : dx < -length * 0.3 ? cglab::text::Align::right
-                                                          : cglab::text::Align::centre;
-    label(text, x, y, align);
-  }
-
-  void label_cube(const OrbitView& view, bool cmy) {
-    static const char* kRgbNames[8] = {"black", "red", "green", "yellow", "blue", "magenta", "cyan", "white"};
-    static const char* kCmyNames[8] = {"white", "cyan", "magenta", "blue", "yellow", "green", "red", "black"};
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 c = corner_coordinates(k);
-      const bool visible = view.faces_eye({c.x * 2 - 1, 0, 0}) || view.faces_eye({0, c.y * 2 - 1, 0}) ||
-                           view.faces_eye({0, 0, c.z * 2 - 1});
-      if (!visible) continue;
-      const std::string coords =
-          "(" + std::to_string(int(c.x)) + "," + std::to_string(int(c.y)) + "," + std::to_string(int(c.z)) + ")";
-      label_point(view, {kCubeSide * (c.x - 0.5), kCubeSide * (c.y - 0.5), kCubeSide * (c.z - 0.5)}, {0, 0, 0},
-                  (cmy ? kCmyNames : kRgbNames)[k] + (" " + coords));
-    }
-    title(cmy ? "CMY cube: (C, M, Y) = 1 − (R, G, B)" : "RGB cube (R, G, B): additive mixing", view.width, view.height);
-  }
-
-  void label_hexcone(const OrbitView& view) {
-    static const char* kHues[6] = {"0° red", "60° yellow", "120° green", "180° cyan", "240° blue", "300° magenta"};
-    for (int i = 0; i < 6; ++i) label_point(view, hexagon_corner(i), {0, kTop, 0}, kHues[i]);
-    label_point(view, {0, kApex, 0}, {0, 0, 0}, "V = 0: black");
-    title("HSV hexcone", view.width, view.height);
-    label("H: angle, S: from the axis, V: height", view.width / 2, text_px_ / 2, cglab::text::Align::centre);
-  }
-
-  void label_lab(const PixelRect& r, double lightness, int width, int height) {
-    const int below = r.y - text_px_ - 2;
-    for (int tick = -100; tick <= 100; tick += 50) {
-      const int x = r.x + int(std::lround((tick + kLabRange) / (2 * kLabRange) * r.width));
-      const int y = r.y + int(std::lround((tick + kLabRange) / (2 * kLabRange) * r.height));
-      label(std::to_string(tick), x, below, cglab::text::Align::centre);
-      label(std::to_string(tick), r.x - 4, y - text_px_ / 3, cglab::text::Align::right);
-    }
-    label("a* →", r.x + r.width, below - text_px_ - 2, cglab::text::Align::right);
-    label("b* ↑", r.x - 4, r.y + r.height + 4, cglab::text::Align::right);
-    title("CIE L*a*b* at L* = " + color::format_decimal(lightness, 2) + "; dark: outside sRGB", width, height);
-  }
-
-  void label_swatch(const PixelRect& r, const color::Hsv& hsv) {
-    const int step = text_px_ + text_px_ / 3;
-    label("HSV → RGB,", r.x + r.width + text_px_, r.y + r.height - text_px_);
-    label("the lecture's steps", r.x + r.width + text_px_, r.y + r.height - text_px_ - step);
-    int y = r.y - step;
-    for (const std::string& line : swatch_lines(hsv)) {
-      label(line, r.x, y);
-      y -= step;
+  // Draws the labels, each remembered so that the metrics leave its pixels out.
+  void draw_labels(const std::vector<color::Label>& labels) {
+    for (const color::Label& l : labels) {
+      labels_.draw(l.text, l.x, l.y,
+                   l.align == color::Label::Align::left     ? cglab::text::Align::left
+                   : l.align == color::Label::Align::centre ? cglab::text::Align::centre
+                                                            : cglab::text::Align::right);
     }
   }
 
-  std::vector<PixelRect> labels_;
-  int text_px_ = 12, frame_width_ = 0;
+  cglab::LabelSet labels_;  // the metrics leave the pixels under them out
 };
 
 }  // namespace
