@@ -153,11 +153,8 @@ class DepthOfField final : public cglab::accum::AccumScene {
       cglab::draw_mesh(ball_);
       glPopMatrix();
     }
-    glDisable(GL_NORMALIZE);
-    glDisable(GL_COLOR_MATERIAL);
-    glDisable(GL_LIGHT0);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);    // the next image's floor is unlit
+    glDisable(GL_DEPTH_TEST);  // and the caption lies over the scene
   }
 
   cglab::Mesh ball_;

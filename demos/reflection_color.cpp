@@ -154,10 +154,8 @@ class ReflectionColor final : public cglab::Demo {
       cglab::draw_mesh(sphere_);
       glPopMatrix();
     }
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_NORMALIZE);
+    glDisable(GL_DEPTH_TEST);  // the bars and labels are flat and unlit
     glDisable(GL_LIGHTING);
-    glDisable(GL_LIGHT0);
 
     // The bars: incoming L_c, split into reflected L_c·R_c (bright) and absorbed L_c·A_c (dark).
     for (size_t i = 0; i < s.size(); ++i) {
