@@ -164,12 +164,8 @@ class Optics final : public cglab::Demo {
 
     const double head = t * 0.7;
     ray(d.point(rays.alpha, -1, 1, length), d.hit(), 1, head);  // incoming, full brightness
-    const float r = shown(rays.reflected_share);
-    ray(d.hit(), d.point(rays.alpha, 1, 1, length), r, head);
-    if (rays.gamma) {
-      const float g = shown(rays.refracted_share);
-      ray(d.hit(), d.point(*rays.gamma, 1, -1, length), g, head);
-    }
+    ray(d.hit(), d.point(rays.alpha, 1, 1, length), shown(rays.reflected_share), head);
+    if (rays.gamma) ray(d.hit(), d.point(*rays.gamma, 1, -1, length), shown(rays.refracted_share), head);
 
     if (!p.on("labels")) return;
     const double radius = length * 0.3;

@@ -18,6 +18,7 @@
 
 #include "app/demo.h"
 #include "color/color_models.h"
+#include "color/picture.h"
 #include "geometry/mesh.h"
 #include "toolkit/readback.h"
 #include "toolkit/text.h"
@@ -25,18 +26,15 @@
 namespace {
 
 namespace color = cglab::color;
+using cglab::color::Rect;
+using cglab::color::text_pixels;
 using cglab::text::Align;
 
-int text_pixels(int height) { return std::clamp(height / 22, 10, 28); }
 std::string number_text(double v) { return color::format_decimal(v, 2); }
 
 struct Surface {
   const char* name;
   std::array<double, 3> reflect;  // (R_r, R_g, R_b)
-};
-
-struct Rect {
-  int x, y, width, height;  // window pixels, y up
 };
 
 // Column i of four: the sphere on top, the three bars below, the name and coefficients under them.
