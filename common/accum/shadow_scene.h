@@ -28,6 +28,7 @@ struct Box {
 inline const Box kBoxes[] = {{{0, 1.1, 0}, {0.5, 0.5, 0.5}, 30, 0.35f, 0.55f, 0.9f},
                              {{1.6, 0.6, -0.6}, {0.08, 0.6, 0.08}, 0, 0.85f, 0.4f, 0.25f}};
 
+// The box's corners: corner i at ±half along x, y, z as bits 0, 1, 2 of i say, turned by yaw.
 std::array<glm::dvec3, 8> corners(const Box& box);
 
 // The light's points for n images: the jitter offsets scaled to the light's side, in its plane.

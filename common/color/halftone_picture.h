@@ -17,6 +17,7 @@ namespace cglab::halftone {
 // The n²+1 tiles in a grid, each a whole number of (zoomed) cells so that its mean is exactly k/n².
 struct PatternGrid {
   int n, zoom, columns, side, gap;
+  // Tile k (level k/n²) of a width × height frame, its label text_px tall below it.
   color::Rect tile(int k, int width, int height, int text_px) const;
 };
 

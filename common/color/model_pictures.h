@@ -28,8 +28,8 @@ struct OrbitView {
   int width, height;
   double rot_x, rot_y;  // degrees
   double aspect() const { return double(width) / height; }
-  Vec3 eye_of(Vec3 m) const;
-  Vec3 model_of(Vec3 e) const;
+  Vec3 eye_of(Vec3 m) const;    // model to eye coordinates (the rotations)
+  Vec3 model_of(Vec3 e) const;  // and back
   // Window pixels (y up) and window depth 0..1.
   Vec3 window_of(Vec3 m) const;
   Vec3 model_at(double wx, double wy, double depth) const;
@@ -55,7 +55,7 @@ Rgb hexcone_colour(Vec3 p);
 
 // The L*a*b* slice: a* to the right, b* up, each over [-kLabRange, kLabRange].
 constexpr double kLabRange = 110;
-double lab_axis(double fraction);
+double lab_axis(double fraction);  // a* or b* at `fraction` (0..1) of the square's side
 // The slice's square: the largest that leaves room for the title above and the axis labels.
 Rect lab_square(int width, int height, int text_px);
 

@@ -47,6 +47,7 @@ struct Rays {
   double reflected_share;       // R (1 for the mirror)
   double refracted_share;       // T
 };
+// The mirror's rays (view reflection) or the Fresnel shares of refraction from n1 into n2 at alpha.
 Rays rays_of(const ParamValues& p);
 
 // The text of the surface view: the lines at the top left, and the shares at the bottom right

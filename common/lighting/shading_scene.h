@@ -101,6 +101,7 @@ class SceneCache {
   // The vertex arrays of a method: flat's unshared triangles with face normals, or the shared
   // vertices with normals averaged within the crease angle.
   const Mesh& arrays(const ParamValues& p, const std::string& method, int tessellation);
+  // The analytic surface of the parameter `surface`, made again only when it changes.
   const Surface& surface(const ParamValues& p);
   // The frame being drawn: its size and animation time, for exact_frame.
   void set_frame(int width, int height, double time);
