@@ -6,10 +6,13 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab::suite {
 
 namespace {
+
+constexpr std::size_t kMaxTextBytes = std::size_t(64) << 20;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -47,23 +50,9 @@ std::string batch_text(const std::vector<RenderJob>& jobs) {
 
 }  // namespace
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RuntimeError("cannot read " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text(const std::string& path) { return read_input_file(path, kMaxTextBytes); }
 
-void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream f(temp, std::ios::binary);
-    f << text;
-    if (!f) throw RuntimeError("cannot write " + path);
-  }
-  std::filesystem::rename(temp, path);
-}
+void write_text_atomic(const std::string& path, const std::string& text) { write_file_atomic(path, text); }
 
 std::vector<std::string> demos(const Paths& paths) {
   if (!std::filesystem::is_regular_file(paths.demo_list))

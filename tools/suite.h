@@ -67,9 +67,10 @@ Batch render_batch(const Paths& paths, const std::string& demo, const std::strin
 Check check(const Paths& paths, const std::string& demo, const std::string& variant, const std::string& png,
             bool always_diff = false);
 
-// A text file read whole; throws RuntimeError when it cannot be read.
+// A text file of the suite's (at most 64 MiB) read whole with core/files.h read_input_file;
+// throws RuntimeError when it cannot be read.
 std::string read_text(const std::string& path);
-// Writes through <path>.tmp and a rename, so no reader sees half a file.
+// core/files.h write_file_atomic: no reader sees half a file.
 void write_text_atomic(const std::string& path, const std::string& text);
 
 // Creates a folder and its parents.

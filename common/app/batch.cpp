@@ -1,50 +1,16 @@
 #include "app/batch.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab {
 
 namespace {
 
-constexpr off_t kMaxBatchBytes = 16 << 20;
-
-// The whole file; a FIFO or a device is refused before a read could block on it.
-std::string read_regular_file(const std::string& path) {
-  const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw UsageError("--batch " + path + ": " + std::strerror(errno));
-  struct stat st {};
-  std::string text;
-  std::string problem;
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    problem = "not a regular file";
-  } else if (st.st_size > kMaxBatchBytes) {
-    problem = "larger than 16 MiB";
-  } else {
-    text.resize(st.st_size);
-    size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = read(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        problem = n < 0 ? std::strerror(errno) : "shorter than its size";
-        break;
-      }
-      done += n;
-    }
-  }
-  close(fd);
-  if (!problem.empty()) throw UsageError("--batch " + path + ": " + problem);
-  return text;
-}
+constexpr std::size_t kMaxBatchBytes = std::size_t(16) << 20;
 
 std::string string_of(const nlohmann::json& value, const std::string& key) {
   if (!value.is_string()) throw UsageError(key + " must be a string");
@@ -98,7 +64,13 @@ BatchLine parse_line(const nlohmann::json& j) {
 }  // namespace
 
 std::vector<BatchLine> read_batch(const std::string& path) {
-  std::istringstream text(read_regular_file(path));
+  std::string bytes;
+  try {
+    bytes = read_input_file(path, kMaxBatchBytes);
+  } catch (const RuntimeError& e) {  // the batch file is part of the command line
+    throw UsageError(std::string("--batch: ") + e.what());
+  }
+  std::istringstream text(bytes);
   std::vector<BatchLine> lines;
   int number = 0;
   for (std::string line; std::getline(text, line);) {

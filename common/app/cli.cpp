@@ -1,9 +1,14 @@
 #include "app/cli.h"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <regex>
 
@@ -11,12 +16,11 @@
 #include "app/program.h"
 #include "backends/backend.h"
 #include "core/errors.h"
+#include "core/image.h"
 
 namespace cglab {
 
 namespace {
-
-constexpr int kMaxSide = 8192;
 
 const char* kControls =
     "\nWindow controls: Esc quit, Right/N next variant, Left/P previous variant, H show/hide the\n"
@@ -47,6 +51,31 @@ void check_combinations(const CLI::App& app, const Options& o) {
   }
 }
 
+// A closed stdin, stdout or stderr (`>&-`) gets /dev/null opened read-only in its place, so that no
+// file this run opens takes its number (the JSON would land in a PNG) and a write to it fails.
+void occupy_closed_standard_streams() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int placeholder = open("/dev/null", O_RDONLY);
+    if (placeholder >= 0 && placeholder != fd) {
+      dup2(placeholder, fd);
+      close(placeholder);
+    }
+  }
+}
+
+// What never reached stdout (a full disk, a closed descriptor) makes a successful run a failed one.
+int check_stdout(const std::string& name, int code) {
+  std::cout.flush();
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && !std::ferror(stdout) && std::cout.good()) return code;
+  if (code != 0) return code;  // the run's own failure is the one line
+  std::cerr << name << ": error: cannot write to stdout" << (flushed ? "" : std::string(": ") + std::strerror(error))
+            << "\n";
+  return 1;
+}
+
 }  // namespace
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& what) {
@@ -54,8 +83,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& what)
   std::smatch m;
   if (!std::regex_match(text, m, form)) throw UsageError(what + " expects WxH (e.g. 256x256), got '" + text + "'");
   const int width = std::stoi(m[1]), height = std::stoi(m[2]);
-  if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide) {
-    throw UsageError(what + " " + text + ": each side must be 1.." + std::to_string(kMaxSide));
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+    throw UsageError(what + " " + text + ": each side must be 1.." + std::to_string(kMaxImageSide));
   }
   return {width, height};
 }
@@ -79,9 +108,10 @@ std::string choose_backend(const Options& o) {
   return name;
 }
 
-int run_demo(int argc, char** argv, const DemoFactory& factory) {
-  std::string name = argc > 0 ? argv[0] : "demo";
-  name = name.substr(name.find_last_of('/') + 1);
+namespace {
+
+// run_demo without the final check of stdout.
+int run_demo_unchecked(const std::string& name, int argc, char** argv, const DemoFactory& factory) {
   try {
     Options o;
     std::string size = "512x512";
@@ -144,6 +174,15 @@ int run_demo(int argc, char** argv, const DemoFactory& factory) {
     std::cerr << name << ": error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int run_demo(int argc, char** argv, const DemoFactory& factory) {
+  occupy_closed_standard_streams();
+  std::string name = argc > 0 ? argv[0] : "demo";
+  name = name.substr(name.find_last_of('/') + 1);
+  return check_stdout(name, run_demo_unchecked(name, argc, argv, factory));
 }
 
 }  // namespace cglab

@@ -13,6 +13,7 @@
 #include "app/window_session.h"
 #include "backends/backend.h"
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab {
 
@@ -61,8 +62,9 @@ int Program::run() {
     return 0;
   }
   backend_ = choose_backend(options_);
-  if (!options_.out.empty()) check_writable(options_.out, "--out");
-  if (!options_.diff.empty()) check_writable(options_.diff, "--diff");
+  if (!options_.out.empty()) check_png_output(options_.out, "--out");
+  if (!options_.diff.empty()) check_png_output(options_.diff, "--diff");
+  check_distinct_files({{"--out", options_.out}, {"--compare", options_.compare}, {"--diff", options_.diff}});
   if (options_.bench) {
     run_bench(selection_, backend_, options_.width, options_.height, options_.time, std::cout);
     return 0;
@@ -131,9 +133,12 @@ std::vector<Program::Request> Program::batch_requests() const {
       if (!std::isfinite(line.time) || line.time < 0) throw UsageError("time must be a finite number >= 0");
       const auto [width, height] =
           line.size ? parse_size(*line.size, "size") : std::pair<int, int>{options_.width, options_.height};
-      if (!line.out.empty()) check_writable(line.out, "out");
+      if (!line.out.empty()) check_png_output(line.out, "out");
       if (!line.diff.empty() && line.compare.empty()) throw UsageError("diff needs compare");
-      if (!line.diff.empty()) check_writable(line.diff, "diff");
+      if (!line.diff.empty()) check_png_output(line.diff, "diff");
+      // A render must not overwrite its golden, its batch file or its other output.
+      check_distinct_files(
+          {{"out", line.out}, {"compare", line.compare}, {"diff", line.diff}, {"--batch", options_.batch}});
       Request request{line.number, variant,      selection_.params(), line.time,  width, height,
                       line.out,    line.compare, line.diff,           line.fresh, ""};
       try {

@@ -1,6 +1,6 @@
 # Contexts and the GL loader. No GL library is linked: glad loads GL through the backend's
 # GetProcAddress, and each backend loads its own library at run time (dlopen).
-add_library(cglab_backends STATIC registry.cpp gl.cpp)
+add_library(cglab_backends STATIC registry.cpp gl.cpp crash_guard.cpp)
 cglab_layer(cglab_backends)
 target_link_libraries(cglab_backends PUBLIC cglab_core glad ${CMAKE_DL_LIBS})
 if(CGLAB_HAVE_OSMESA)

@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct EGLApi {
 
 const EGLApi& egl_api() {
   static const EGLApi api = [] {
+    // Mesa's warnings would be a second line before ours; EGL_LOG_LEVEL set by the user still counts.
+    setenv("EGL_LOG_LEVEL", "fatal", 0);
     void* lib = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
     if (!lib) fail(std::string("cannot load libEGL.so.1 (install libegl1 and libegl-mesa0): ") + dlerror());
     EGLApi a{};
@@ -67,7 +70,9 @@ const EGLApi& egl_api() {
     a.display = a.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (a.display == EGL_NO_DISPLAY || !a.initialize(a.display, &major, &minor)) {
-      fail("the surfaceless platform (EGL_MESA_platform_surfaceless) is not available");
+      const char* driver = std::getenv("GALLIUM_DRIVER");
+      fail("the surfaceless platform (EGL_MESA_platform_surfaceless) is not available" +
+           (driver && *driver ? " with GALLIUM_DRIVER=" + std::string(driver) : std::string()));
     }
     return a;
   }();

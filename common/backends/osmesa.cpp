@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "backends/backend.h"
+#include "backends/crash_guard.h"
 #include "core/errors.h"
 
 namespace cglab {
@@ -63,9 +64,14 @@ class OSMesaBackend final : public Backend {
                            OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                            0};
     // clang-format on
-    context_ = api_.create_context_attribs(attribs, nullptr);
+    bool current = false;
+    run_crash_guarded("osmesa backend: libOSMesa", [&] {
+      context_ = api_.create_context_attribs(attribs, nullptr);
+      current =
+          context_ && api_.make_current(context_, pixels_.data(), GL_UNSIGNED_BYTE, request.width, request.height);
+    });
     if (!context_) throw RuntimeError("osmesa backend: OSMesaCreateContextAttribs refused this framebuffer");
-    if (!api_.make_current(context_, pixels_.data(), GL_UNSIGNED_BYTE, request.width, request.height)) {
+    if (!current) {
       api_.destroy_context(context_);
       throw RuntimeError("osmesa backend: OSMesaMakeCurrent failed");
     }

@@ -6,14 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab {
 
 namespace {
+
+constexpr std::size_t kMaxTableBytes = std::size_t(1) << 20;
 
 Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
   Tolerance t = base;
@@ -38,11 +40,10 @@ OIIO::ImageBuf wrap(const Image& image) {
 }  // namespace
 
 Tolerance tolerance_for(const std::string& table_path, const std::string& demo, const std::string& variant) {
-  std::ifstream in(table_path);
-  if (!in) throw RuntimeError("tolerance table " + table_path + ": cannot open");
+  const std::string text = read_input_file(table_path, kMaxTableBytes);
   nlohmann::json table;
   try {
-    table = nlohmann::json::parse(in);
+    table = nlohmann::json::parse(text);
     Tolerance t = parse_tolerance(table.at("default"), Tolerance{});
     const auto& overrides = table.value("overrides", nlohmann::json::object());
     if (overrides.contains(demo)) t = parse_tolerance(overrides.at(demo), t);

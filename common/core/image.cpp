@@ -1,29 +1,22 @@
 #include "core/image.h"
 
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <climits>
+#include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab {
 
 namespace {
 
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
+// Larger goldens than an 8192x8192 frame (192 MiB of RGB) plus PNG's overhead are no goldens.
+constexpr std::size_t kMaxPngBytes = std::size_t(256) << 20;
 
 void record_png_error(png_structp png, png_const_charp message) {
   *static_cast<std::string*>(png_get_error_ptr(png)) = message;
@@ -32,8 +25,26 @@ void record_png_error(png_structp png, png_const_charp message) {
 
 void ignore_png_warning(png_structp, png_const_charp) {}
 
+void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+}
+
+void flush_nothing(png_structp) {}
+
+struct PngSource {
+  const std::string& bytes;
+  size_t offset = 0;
+};
+
+void read_png_bytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (length > source->bytes.size() - source->offset) png_error(png, "truncated file");
+  std::memcpy(data, source->bytes.data() + source->offset, length);
+  source->offset += length;
+}
+
 // libpng reports errors through longjmp; this keeps the setjmp frame free of C++ objects.
-bool encode_png(const Image& image, FILE* file, std::string* error) {
+bool encode_png(const Image& image, std::string* bytes, std::string* error) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, record_png_error, ignore_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -45,7 +56,7 @@ bool encode_png(const Image& image, FILE* file, std::string* error) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, bytes, append_png_bytes, flush_nothing);
   png_set_compression_level(png, 6);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -56,8 +67,9 @@ bool encode_png(const Image& image, FILE* file, std::string* error) {
   return true;
 }
 
-// Decodes into `image`; on failure returns false with libpng's message in *error.
-bool decode_png(FILE* file, Image* image, std::string* error) {
+// Decodes into `image`; on failure returns false with the reason in *error. The size the header
+// declares is checked before any pixel memory is taken.
+bool decode_png(PngSource* source, Image* image, std::string* error) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, record_png_error, ignore_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -70,8 +82,15 @@ bool decode_png(FILE* file, Image* image, std::string* error) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  png_init_io(png, file);
+  png_set_read_fn(png, source, read_png_bytes);
   png_read_info(png, info);
+  const png_uint_32 declared_width = png_get_image_width(png, info), declared_height = png_get_image_height(png, info);
+  if (declared_width > png_uint_32(kMaxImageSide) || declared_height > png_uint_32(kMaxImageSide)) {
+    *error = "its header declares " + std::to_string(declared_width) + "x" + std::to_string(declared_height) +
+             ", more than " + std::to_string(kMaxImageSide) + " pixels on a side";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   png_set_expand(png);
   png_set_strip_16(png);
   png_set_strip_alpha(png);
@@ -88,61 +107,34 @@ bool decode_png(FILE* file, Image* image, std::string* error) {
   return true;
 }
 
+bool ends_with_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string suffix = path.substr(path.size() - 4);
+  for (char& c : suffix) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return suffix == ".png";
+}
+
 }  // namespace
 
 Image read_png(const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw RuntimeError("cannot read " + path + ": " + std::strerror(errno));
+  const std::string bytes = read_input_file(path, kMaxPngBytes);
+  PngSource source{bytes};
   Image image;
   std::string error;
-  const bool ok = decode_png(file, &image, &error);
-  std::fclose(file);
-  if (!ok) throw RuntimeError("cannot read " + path + ": " + error);
+  if (!decode_png(&source, &image, &error)) throw RuntimeError("cannot read " + path + ": " + error);
   return image;
 }
 
-void check_writable(const std::string& path, const std::string& option) {
-  struct stat st {};
-  if (path.empty()) throw UsageError(option + ": empty path");
-  // The file is replaced by a rename, so only a regular file (or a link to one) may stand there.
-  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    throw UsageError(option + " " + path + ": is not a regular file");
-  }
-  const std::string folder = folder_of(path);
-  if (access(folder.c_str(), W_OK) != 0) {
-    throw UsageError(option + " " + path + ": folder " + folder + " is not writable (" + std::strerror(errno) + ")");
-  }
+void check_png_output(const std::string& path, const std::string& option) {
+  // The bytes are PNG whatever the name says: another extension would be a lie.
+  if (!path.empty() && !ends_with_png(path)) throw UsageError(option + " " + path + ": the name must end in .png");
+  check_output_file(path, option);
 }
 
 void write_png_atomic(const Image& image, const std::string& path) {
-  // A link is followed: the file it names is replaced, with its permissions.
-  char resolved[PATH_MAX];
-  struct stat old {};
-  const bool exists = stat(path.c_str(), &old) == 0;
-  if (exists && !S_ISREG(old.st_mode)) throw RuntimeError("cannot write " + path + ": not a regular file");
-  const std::string target = exists && realpath(path.c_str(), resolved) ? std::string(resolved) : path;
-  const std::string temp = target + ".tmp." + std::to_string(getpid());
-  FILE* file = std::fopen(temp.c_str(), "wb");
-  if (!file) throw RuntimeError("cannot write " + path + ": " + std::strerror(errno));
-  if (exists) fchmod(fileno(file), old.st_mode & 07777);
-  std::string error;
-  bool ok = encode_png(image, file, &error);
-  if (std::fflush(file) != 0 || std::ferror(file)) {
-    ok = false;
-    error = std::strerror(errno);
-  }
-  if (std::fclose(file) != 0 && ok) {
-    ok = false;
-    error = std::strerror(errno);
-  }
-  if (ok && std::rename(temp.c_str(), target.c_str()) != 0) {
-    ok = false;
-    error = std::strerror(errno);
-  }
-  if (!ok) {
-    std::remove(temp.c_str());
-    throw RuntimeError("cannot write " + path + ": " + error);
-  }
+  std::string bytes, error;
+  if (!encode_png(image, &bytes, &error)) throw RuntimeError("cannot write " + path + ": " + error);
+  write_file_atomic(path, bytes);
 }
 
 ImageError image_error(const Image& a, const Image& reference) {

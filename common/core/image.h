@@ -16,16 +16,21 @@ struct Image {
   const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
 };
 
-// Writes `image` to `path` through a temporary file in the same folder and a rename.
+// The largest side of a frame (--size) and of a PNG read_png accepts.
+constexpr int kMaxImageSide = 8192;
+
+// Writes `image` to `path` atomically (core/files.h write_file_atomic: no half-written file).
 // Throws RuntimeError with the reason when the folder is missing or not writable.
 void write_png_atomic(const Image& image, const std::string& path);
 
-// Reads a PNG as 8-bit RGB (grey and alpha are converted). Throws RuntimeError with libpng's reason
-// when the file is missing, corrupt or truncated; libpng itself prints nothing.
+// Reads a PNG as 8-bit RGB (grey and alpha are converted). Throws RuntimeError naming the file and
+// the reason when it is missing, not a regular file (core/files.h read_input_file), corrupt,
+// truncated or declares more than kMaxImageSide pixels on a side; libpng itself prints nothing.
 Image read_png(const std::string& path);
 
-// Throws UsageError when `path` cannot be written (missing folder, no permission, a folder).
-void check_writable(const std::string& path, const std::string& option);
+// Throws UsageError when a PNG cannot be written to `path`: a name not ending in .png, or what
+// core/files.h check_output_file refuses (missing or read-only folder, a folder, a dangling link).
+void check_png_output(const std::string& path, const std::string& option);
 
 struct ImageError {
   double rms_lsb = 0;  // root mean square over all channels, in 1/255 steps

@@ -2,23 +2,17 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/files.h"
 
 namespace cglab {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RuntimeError("cannot read shader " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+constexpr std::size_t kMaxShaderBytes = std::size_t(1) << 20;
 
 // The first non-empty line of an info log: the error a student needs, on the one line run_demo prints.
 std::string first_line(const std::string& log) {
@@ -45,7 +39,7 @@ std::string failure(GLuint object, GLenum status, GetIv get_iv, GetInfoLog get_i
 }
 
 GLuint compile(GLenum stage, const std::string& path) {
-  const std::string source = read_text(path);
+  const std::string source = read_input_file(path, kMaxShaderBytes);
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);

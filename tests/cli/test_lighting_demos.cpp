@@ -98,7 +98,8 @@ TEST_F(BrokenShaderFolder, FixedFunctionDemoDoesNotNeedTheShader) {
 TEST(LightingDemos, MissingShaderFolderIsARuntimeError) {
   const ProcessResult r = run("phong_vs_blinn", "--headless --size 32x32", {"CGLAB_SHADER_DIR=/no/such/folder"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("cannot read shader /no/such/folder/phong.vert"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot read /no/such/folder/phong.vert: No such file or directory"), std::string::npos)
+      << r.err;
 }
 
 // The demos' spheres, drawn per pixel on a fine mesh, against the reference at every pixel of
