@@ -6,6 +6,7 @@
 #   cli/               the demos run as a user runs them        (label cli)
 #   golden/            every variant against its golden image   (labels golden, window), and the
 #                      state-leak test: every variant after every other in one context (label leak)
+#   soak/              a lit demo's memory over 2000 window frames (labels window, soak)
 #   tools/             the suite's pieces (label unit), the gallery in chromium (label gallery)
 # support/ holds what they share: a GL test context, the demo harness, the lighting test scene.
 find_package(GTest REQUIRED)
@@ -107,6 +108,11 @@ if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   add_test(NAME window.golden COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
            $<TARGET_FILE:golden_tests> ${golden_args} --backend window)
   set_tests_properties(window.golden PROPERTIES LABELS window TIMEOUT 600)
+  # A lit demo's memory after 2000 window frames against after 200 (soak/soak_test.cpp).
+  add_executable(soak_tests soak/soak_test.cpp)
+  target_link_libraries(soak_tests PRIVATE cglab_test_support)
+  add_test(NAME window.soak COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:soak_tests>)
+  set_tests_properties(window.soak PROPERTIES LABELS "window;soak" TIMEOUT 600)
 endif()
 
 # The code style of .clang-format, on every tracked C/C++ file.
