@@ -113,6 +113,10 @@ if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   target_link_libraries(soak_tests PRIVATE cglab_test_support)
   add_test(NAME window.soak COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:soak_tests>)
   set_tests_properties(window.soak PROPERTIES LABELS "window;soak" TIMEOUT 600)
+  # msaa with the window's multisampled default framebuffer (target=default), which OSMesa and EGL lack.
+  add_test(NAME window.msaa_default_framebuffer COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+           $<TARGET_FILE:cli_tests> --gtest_filter=MsaaWindow.*)
+  set_tests_properties(window.msaa_default_framebuffer PROPERTIES LABELS window TIMEOUT 600)
 endif()
 
 # The code style of .clang-format, on every tracked C/C++ file.

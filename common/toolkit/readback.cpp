@@ -57,9 +57,36 @@ void draw_pixels(int width, int height, GLenum format, GLenum type, const void* 
 
 Image read_frame(int width, int height) {
   std::vector<std::uint8_t> bottom_up(static_cast<size_t>(width) * height * 3);
+  GLint read_binding = 0, sample_buffers = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_binding);
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sample_buffers);
+  GLuint resolved = 0, colour = 0;
+  if (read_binding == 0 && sample_buffers > 0) {
+    // A multisampled default framebuffer (a window's, GLUT_MULTISAMPLE): glReadPixels of it gives
+    // one sample per pixel on Mesa 22.3 under Xvfb (docs/anti_aliasing.md), so it is resolved into a
+    // one-sample framebuffer object by glBlitFramebuffer first, as the screen shows it.
+    GLint draw_binding = 0, renderbuffer_binding = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_binding);
+    glGetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer_binding);
+    glGenRenderbuffers(1, &colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, GLuint(renderbuffer_binding));
+    glGenFramebuffers(1, &resolved);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved);
+    glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_binding));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved);
+  }
   {
     const TightPixelStore store;
     glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  }
+  if (resolved != 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &resolved);
+    glDeleteRenderbuffers(1, &colour);
   }
   return Image{width, height, flip_rows(bottom_up, width, height)};
 }
