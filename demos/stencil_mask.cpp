@@ -16,15 +16,17 @@ namespace {
 
 // The scene the mask is applied to. glOrtho looks down -z, so a larger z is nearer.
 void draw_scene(float aspect) {
-  glBegin(GL_QUADS);  // background: a colour ramp, farthest
-  glColor3f(0.10f, 0.20f, 0.60f);
-  glVertex3f(-aspect, -1, -0.9f);
-  glColor3f(0.10f, 0.60f, 0.50f);
-  glVertex3f(aspect, -1, -0.9f);
-  glColor3f(0.90f, 0.80f, 0.30f);
-  glVertex3f(aspect, 1, -0.9f);
-  glColor3f(0.80f, 0.30f, 0.40f);
-  glVertex3f(-aspect, 1, -0.9f);
+  // Background: a colour ramp, farthest. Two triangles, not one GL_QUADS quad: with four different
+  // corner colours the ramp depends on the diagonal a quad is split along, which GL leaves to the
+  // implementation (softpipe and llvmpipe split differently, up to 10 LSB apart).
+  const float corner[4][2] = {{-aspect, -1}, {aspect, -1}, {aspect, 1}, {-aspect, 1}};
+  const float colour[4][3] = {
+      {0.10f, 0.20f, 0.60f}, {0.10f, 0.60f, 0.50f}, {0.90f, 0.80f, 0.30f}, {0.80f, 0.30f, 0.40f}};
+  glBegin(GL_TRIANGLES);
+  for (int i : {0, 1, 2, 0, 2, 3}) {
+    glColor3fv(colour[i]);
+    glVertex3f(corner[i][0], corner[i][1], -0.9f);
+  }
   glEnd();
   glColor3f(0.95f, 0.35f, 0.10f);  // triangle, nearer (z 0.5), drawn first
   glBegin(GL_TRIANGLES);

@@ -1,5 +1,5 @@
 # Tests mirror the code: one folder per layer they check, one executable per folder.
-#   core/ reference/ geometry/ accum/ color/   the CPU side alone  (label unit)
+#   core/ reference/ geometry/ accum/ color/ compare/   the CPU side alone  (label unit)
 #   app/               the base's own pieces without GL         (label unit)
 #   gl/                GL behaviour against the CPU models      (label gl)
 #   demos/             one file per demo, driving its own code  (label demos)
@@ -33,6 +33,8 @@ cglab_test_folder(reference unit)
 cglab_test_folder(geometry unit)
 cglab_test_folder(accum unit)
 cglab_test_folder(color unit)
+cglab_test_folder(compare unit)
+target_link_libraries(compare_tests PRIVATE cglab_compare)
 cglab_test_folder(gl gl)
 cglab_test_folder(demos demos)
 
@@ -73,6 +75,26 @@ endforeach()
 add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
          --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
 set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
+# The same goldens on two other rasterizers (label cross): llvmpipe with 128-bit vectors and
+# softpipe, each with its wrong renders. The variants still known to fail on softpipe are listed,
+# with why, in tests/golden/cross_pending_softpipe.tsv (each must still fail there).
+if(CGLAB_HAVE_OSMESA)
+  foreach(renderer llvmpipe128 softpipe)
+    set(cross_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.txt
+        --golden ${PROJECT_SOURCE_DIR}/golden --out ${CGLAB_TEST_OUT}/cross-${renderer})
+    if(renderer STREQUAL softpipe)
+      set(cross_env GALLIUM_DRIVER=softpipe)
+      list(APPEND cross_args --pending ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_pending_softpipe.tsv)
+    else()
+      set(cross_env LP_NATIVE_VECTOR_WIDTH=128)
+    endif()
+    add_test(NAME cross.${renderer} COMMAND golden_tests ${cross_args} --backend osmesa)
+    add_test(NAME cross.${renderer}.wrong_renders COMMAND golden_tests ${cross_args}
+             --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
+    set_tests_properties(cross.${renderer} cross.${renderer}.wrong_renders PROPERTIES LABELS cross TIMEOUT 900
+                         ENVIRONMENT ${cross_env})
+  endforeach()
+endif()
 
 # docs/exercises.md is what its template gives with the demos as built (`make exercises` rewrites it).
 add_test(NAME docs.exercises COMMAND cglab_suite ${golden_args} exercises --template ${PROJECT_SOURCE_DIR}/docs/exercises.md.in

@@ -177,8 +177,7 @@ int gallery(const Paths& paths, const std::vector<std::string>& wanted, const st
     if (e.passed()) continue;
     std::cout << "FAILED " << e.demo << "/" << e.variant << " on " << e.backend << ": " << status_of(e);
     if (e.check.result) {
-      std::cout << ", " << e.check.result->failing_pixels << " px over " << e.check.result->tolerance.threshold_lsb
-                << " LSB, max " << int(e.check.result->max_error_lsb) << " LSB";
+      std::cout << ", " << describe(*e.check.result);
     }
     const std::string why = !e.render_error.empty() ? e.render_error : e.check.problem;
     std::cout << (why.empty() ? "" : ", " + why) << "\n";
@@ -214,10 +213,7 @@ int golden(const Paths& paths, const std::string& out) {
     make_folders(std::filesystem::path(target).parent_path().string());
     write_png_atomic(read_png(e.png), target);
     std::cout << (e.check.result ? "rewrote " : "added ") << target
-              << (e.check.result ? " (max " + std::to_string(int(e.check.result->max_error_lsb)) + " LSB, " +
-                                       std::to_string(e.check.result->failing_pixels) + " px over tolerance)"
-                                 : "")
-              << "\n";
+              << (e.check.result ? " (" + describe(*e.check.result) + ")" : "") << "\n";
     ++written;
   }
   std::cout << "golden: " << written << " written; review them with git diff before committing\n";

@@ -90,8 +90,8 @@ std::string render_cell(const GalleryRow& row, const std::string& backend) {
   }
   h << "<b>" << r.status() << "</b>";
   if (r.compared) {
-    h << " max " << lsb(r.compared->max_error_lsb) << " LSB<br>" << r.compared->failing_pixels << " px over "
-      << r.compared->tolerance.threshold_lsb << " LSB (" << r.compared->tolerance.max_failing_pixels << " allowed)<br>"
+    h << " max " << lsb(r.compared->max_error_lsb) << " LSB<br>" << r.compared->failing_pixels << " px unexplained, "
+      << r.compared->edge_pixels << " edge px, " << r.compared->ramp_pixels << " ramp px<br>"
       << r.compared->differing_pixels << " px differ";
   }
   h << "<br>" << std::fixed << std::setprecision(1) << r.render_ms << " ms";
@@ -131,7 +131,8 @@ std::string row_html(const GalleryRun& run, const GalleryRow& row, bool with_dem
     << html_escape(row.meaning);
   if (row.tolerance) {
     h << "<br><span class=meta>tolerance " << row.tolerance->threshold_lsb << " LSB, "
-      << row.tolerance->max_failing_pixels << " px: " << html_escape(row.tolerance->reason) << "</span>";
+      << row.tolerance->max_failing_pixels << " px unexplained, " << row.tolerance->max_edge_pixels << " edge px, "
+      << row.tolerance->max_ramp_pixels << " ramp px: " << html_escape(row.tolerance->reason) << "</span>";
   }
   h << "</td><td class=cell>";
   if (!row.golden.empty()) {
@@ -153,6 +154,8 @@ nlohmann::json render_json(const GalleryRender& r) {
     j["max_error_lsb"] = r.compared->max_error_lsb;
     j["rms_error_lsb"] = r.compared->rms_error_lsb;
     j["failing_pixels"] = r.compared->failing_pixels;
+    j["edge_pixels"] = r.compared->edge_pixels;
+    j["ramp_pixels"] = r.compared->ramp_pixels;
     j["differing_pixels"] = r.compared->differing_pixels;
   }
   if (!r.error.empty()) j["error"] = r.error;
@@ -265,6 +268,9 @@ void write_gallery(const GalleryRun& run, const std::string& out) {
     if (row.tolerance) {
       j["tolerance"] = {{"threshold_lsb", row.tolerance->threshold_lsb},
                         {"max_failing_pixels", row.tolerance->max_failing_pixels},
+                        {"ramp_step_lsb", row.tolerance->ramp_step_lsb},
+                        {"max_ramp_pixels", row.tolerance->max_ramp_pixels},
+                        {"max_edge_pixels", row.tolerance->max_edge_pixels},
                         {"reason", row.tolerance->reason}};
     }
     nlohmann::json renders = nlohmann::json::object();

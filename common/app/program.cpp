@@ -185,9 +185,7 @@ int Program::finish(const FrameRunner& runner, const Request& request, const Ren
   if (options_.json || request.line > 0) print_json(runner, request, rendered, setup_ms, context, compared);
   if (compared && !compared->passed) {
     std::cerr << selection_.info().name << ": " << selection_.where() << " on " << backend_ << " differs from "
-              << request.compare << ": " << compared->failing_pixels << " pixels over "
-              << compared->tolerance.threshold_lsb << " LSB (allowed " << compared->tolerance.max_failing_pixels
-              << "), max " << compared->max_error_lsb << " LSB\n";
+              << request.compare << ": " << describe(*compared) << "\n";
     return 1;
   }
   return 0;
@@ -201,7 +199,7 @@ CompareResult Program::compare(const Request& request, const Image& frame) const
   struct stat st {};
   const Tolerance tolerance = stat(table.c_str(), &st) == 0
                                   ? api.tolerance_for(table, selection_.info().name, selection_.variant_name())
-                                  : Tolerance{0, 0, "no tolerances.json beside the golden: exact match"};
+                                  : Tolerance{.reason = "no tolerances.json beside the golden: exact match"};
   const Image golden = read_png(request.compare);
   CompareResult result = api.compare_images(frame, golden, tolerance);
   if (!request.diff.empty()) write_png_atomic(api.amplified_difference(frame, golden, tolerance), request.diff);
@@ -241,9 +239,14 @@ void Program::print_json(const FrameRunner& runner, const Request& request, cons
                     {"max_error_lsb", compared->max_error_lsb},
                     {"rms_error_lsb", compared->rms_error_lsb},
                     {"failing_pixels", compared->failing_pixels},
+                    {"edge_pixels", compared->edge_pixels},
+                    {"ramp_pixels", compared->ramp_pixels},
                     {"differing_pixels", compared->differing_pixels},
                     {"threshold_lsb", compared->tolerance.threshold_lsb},
                     {"max_failing_pixels", compared->tolerance.max_failing_pixels},
+                    {"max_edge_pixels", compared->tolerance.max_edge_pixels},
+                    {"ramp_step_lsb", compared->tolerance.ramp_step_lsb},
+                    {"max_ramp_pixels", compared->tolerance.max_ramp_pixels},
                     {"reason", compared->tolerance.reason}};
   }
   std::cout << dump(j) << std::endl;  // a reader of the batch sees each render as it ends

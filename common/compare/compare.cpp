@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "compare/pixel_match.h"
 #include "core/errors.h"
 #include "core/files.h"
 
@@ -20,14 +21,18 @@ constexpr std::size_t kMaxTableBytes = std::size_t(1) << 20;
 Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
   Tolerance t = base;
   // Read as numbers and range-checked before narrowing: a value like 1e20 must not wrap.
-  const double threshold = entry.value("threshold_lsb", double(base.threshold_lsb));
-  const double failing = entry.value("max_failing_pixels", double(base.max_failing_pixels));
-  if (!(threshold >= 0 && threshold <= 255) || threshold != std::floor(threshold) ||
-      !(failing >= 0 && failing <= 1e9) || failing != std::floor(failing)) {
-    throw RuntimeError("tolerance table: threshold_lsb must be an integer 0..255 and max_failing_pixels 0..1e9");
-  }
-  t.threshold_lsb = int(threshold);
-  t.max_failing_pixels = long(failing);
+  const auto number = [&](const char* key, double base_value, double max) {
+    const double v = entry.value(key, base_value);
+    if (!(v >= 0 && v <= max) || v != std::floor(v))
+      throw RuntimeError(std::string("tolerance table: ") + key + " must be an integer 0.." +
+                         (max == 255 ? "255" : "1e9"));
+    return v;
+  };
+  t.threshold_lsb = int(number("threshold_lsb", base.threshold_lsb, 255));
+  t.max_failing_pixels = long(number("max_failing_pixels", double(base.max_failing_pixels), 1e9));
+  t.ramp_step_lsb = int(number("ramp_step_lsb", base.ramp_step_lsb, 255));
+  t.max_ramp_pixels = long(number("max_ramp_pixels", double(base.max_ramp_pixels), 1e9));
+  t.max_edge_pixels = long(number("max_edge_pixels", double(base.max_edge_pixels), 1e9));
   t.reason = entry.value("reason", base.reason);
   return t;
 }
@@ -70,9 +75,13 @@ CompareResult compare_images(const Image& frame, const Image& golden, const Tole
   result.max_error_lsb = std::round(r.maxerror * 255.0);
   result.mean_error_lsb = r.meanerror * 255.0;
   result.rms_error_lsb = r.rms_error * 255.0;
-  result.failing_pixels = static_cast<long>(r.nfail);
   result.differing_pixels = static_cast<long>(r.nwarn);
-  result.passed = result.failing_pixels <= tolerance.max_failing_pixels;
+  const PixelCounts counts = count_matches(frame, golden, tolerance.threshold_lsb, tolerance.ramp_step_lsb);
+  result.failing_pixels = counts.unexplained;
+  result.ramp_pixels = counts.ramp;
+  result.edge_pixels = counts.edge;
+  result.passed = counts.unexplained <= tolerance.max_failing_pixels && counts.ramp <= tolerance.max_ramp_pixels &&
+                  counts.edge <= tolerance.max_edge_pixels;
   return result;
 }
 

@@ -9,9 +9,15 @@
 
 namespace cglab {
 
+// A pixel over threshold_lsb is explained as a ramp or an edge one pixel away where it can be
+// (compare/pixel_match.h); the comparison fails when the unexplained pixels, the ramp pixels or
+// the edge pixels are more than their budget.
 struct Tolerance {
-  int threshold_lsb = 0;        // a pixel fails when a channel differs by more than this
-  long max_failing_pixels = 0;  // the comparison fails when more pixels than this fail
+  int threshold_lsb = 0;        // a pixel differs when a channel differs by more than this
+  long max_failing_pixels = 0;  // pixels that no position tolerance explains
+  int ramp_step_lsb = 0;        // the largest step between neighbouring golden pixels that is a ramp
+  long max_ramp_pixels = 0;     // pixels explained as a ramp shifted by up to one pixel
+  long max_edge_pixels = 0;     // pixels explained as an edge or line one pixel away
   std::string reason;           // why, from the table
 };
 
@@ -20,10 +26,22 @@ struct CompareResult {
   double max_error_lsb = 0;
   double mean_error_lsb = 0;
   double rms_error_lsb = 0;
-  long failing_pixels = 0;    // pixels over threshold_lsb
+  long failing_pixels = 0;    // pixels over threshold_lsb that no position tolerance explains
+  long ramp_pixels = 0;       // pixels over threshold_lsb explained as a shifted ramp
+  long edge_pixels = 0;       // pixels over threshold_lsb explained as an edge one pixel away
   long differing_pixels = 0;  // pixels with any difference at all
   Tolerance tolerance;
 };
+
+// One line for a person: what failed against what was allowed, e.g. "0 px unexplained (0 allowed),
+// 348 edge px (16 allowed), 0 ramp px (16 allowed), max 255 LSB".
+inline std::string describe(const CompareResult& r) {
+  const Tolerance& t = r.tolerance;
+  return std::to_string(r.failing_pixels) + " px unexplained (" + std::to_string(t.max_failing_pixels) + " allowed), " +
+         std::to_string(r.edge_pixels) + " edge px (" + std::to_string(t.max_edge_pixels) + " allowed), " +
+         std::to_string(r.ramp_pixels) + " ramp px (" + std::to_string(t.max_ramp_pixels) + " allowed), max " +
+         std::to_string(int(r.max_error_lsb)) + " LSB";
+}
 
 // The tolerance of golden/<demo>/<variant>.png: the override for "demo/variant" or for "demo",
 // else the default. Throws RuntimeError when the table is missing or malformed.

@@ -5,7 +5,8 @@
 // every comparison can fail. With --state-leaks, every variant of every demo is rendered after
 // every other variant of the same demo in one context and must be, byte for byte, the variant
 // rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
-// this check catches a leak.
+// this check catches a leak. With --pending FILE (label cross: the goldens on another rasterizer)
+// the variants FILE lists must still fail: known failures, each with its reason.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,6 +23,27 @@ namespace {
 
 Paths paths;
 std::string out_dir;
+// --pending FILE (the cross label): "demo<TAB>variant<TAB>why" lines of variants known to fail on
+// the renderer of this run; each must still fail, so the list stays exact.
+std::map<std::string, std::string> pending;
+std::string pending_file;
+
+std::map<std::string, std::string> read_pending(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw RuntimeError("cannot read " + file);
+  std::map<std::string, std::string> known;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string demo, variant, why;
+    std::getline(fields, demo, '\t');
+    std::getline(fields, variant, '\t');
+    std::getline(fields, why);
+    if (demo.empty() || variant.empty() || why.empty()) throw RuntimeError("malformed line in " + file + ": " + line);
+    known[demo + "/" + variant] = why;
+  }
+  return known;
+}
 
 std::string test_name(std::string s) {
   for (char& c : s) {
@@ -32,11 +54,7 @@ std::string test_name(std::string s) {
 
 std::string describe(const Check& c) {
   if (!c.result) return c.problem;
-  std::ostringstream s;
-  s << c.result->failing_pixels << " px over " << c.result->tolerance.threshold_lsb << " LSB (allowed "
-    << c.result->tolerance.max_failing_pixels << "), max " << c.result->max_error_lsb << " LSB, "
-    << c.result->differing_pixels << " px differ";
-  return s.str();
+  return describe(*c.result) + ", " + std::to_string(c.result->differing_pixels) + " px differ";
 }
 
 // A test's body as a function, registered under a name.
@@ -81,10 +99,18 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
   } catch (const RuntimeError& e) {
     FAIL() << e.what();
   }
+  const auto known = pending.find(shared->demo + "/" + variant);
+  if (known != pending.end() && !r->rendered()) return;  // known not to render here: it cannot pass
+  // On another rasterizer (--pending) a wrong render it cannot draw (more samples than it has)
+  // cannot match its golden either.
+  if (!expect_pass && !pending_file.empty() && !r->rendered()) GTEST_SKIP() << r->error;
   ASSERT_TRUE(r->rendered()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << r->error;
   const std::string& png = shared->jobs[i].out_png;
   const Check c = check(paths, shared->demo, variant, png);
-  if (expect_pass) {
+  if (expect_pass && known != pending.end()) {
+    EXPECT_FALSE(c.passed()) << shared->demo << "/" << variant << " now passes on " << r->renderer
+                             << ": remove its line (" << known->second << ") from " << pending_file;
+  } else if (expect_pass) {
     EXPECT_TRUE(c.passed()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << describe(c)
                             << " (see " << png << ", .golden.png, .diff.png)";
   } else {
@@ -303,6 +329,8 @@ int main(int argc, char** argv) {
       backend = value;
     else if (flag == "--wrong-renders")
       wrong_renders = value;
+    else if (flag == "--pending")
+      pending_file = value;
     else {
       std::cerr << "golden_tests: usage: unknown option " << flag << "\n";
       return 2;
@@ -311,11 +339,12 @@ int main(int argc, char** argv) {
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
       int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
     std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
-                 "FILE | --state-leaks)\n";
+                 "FILE | --state-leaks) [--pending FILE]\n";
     return 2;
   }
   try {
     if (demos(paths).empty()) throw cglab::RuntimeError("the demo list " + paths.demo_list + " is empty");
+    if (!pending_file.empty()) pending = read_pending(pending_file);
     if (!backend.empty()) register_goldens(backend);
     if (!wrong_renders.empty()) {
       register_wrong_renders(wrong_renders);

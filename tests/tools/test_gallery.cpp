@@ -28,7 +28,7 @@ GalleryRow row(const std::string& demo, const std::string& section, const std::s
                variant,
                variant + " text",
                "golden/" + demo + "/" + variant + ".png",
-               Tolerance{2, 10, "measured"},
+               Tolerance{.threshold_lsb = 2, .max_failing_pixels = 10, .reason = "measured"},
                {}};
   for (const char* backend : {"osmesa", "egl"}) {
     GalleryRender render;

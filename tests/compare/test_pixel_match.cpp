@@ -1,0 +1,107 @@
+// The position-tolerant comparison on synthetic images: what another conformant rasterizer may
+// change passes (an edge or line one pixel away, a ramp shifted by a pixel), what changes the
+// picture fails (a shape 1 % smaller, a flat area 2 LSB off, a vanished line, a ramp 10 LSB off).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "compare/compare.h"
+#include "compare/pixel_match.h"
+
+namespace cglab {
+namespace {
+
+constexpr int kSize = 256;
+
+Image paint(const std::function<int(int, int)>& grey) {
+  Image image;
+  image.width = image.height = kSize;
+  image.rgb.resize(size_t(kSize) * kSize * 3);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = p[1] = p[2] = std::uint8_t(grey(x, y));
+    }
+  }
+  return image;
+}
+
+Image disc(double radius) {
+  return paint([=](int x, int y) { return std::hypot(x + 0.5 - 128, y + 0.5 - 128) < radius ? 230 : 20; });
+}
+
+// The default's shape: 1 LSB, no unexplained pixel, steps up to 4 LSB are ramps, budgets of 64.
+Tolerance budgets() { return {.threshold_lsb = 1, .ramp_step_lsb = 4, .max_ramp_pixels = 64, .max_edge_pixels = 64}; }
+
+TEST(PixelMatch, AnEdgeOnePixelAwayIsAnEdgePixel) {
+  const Image golden = paint([](int x, int) { return x < 100 ? 20 : 230; });
+  const Image moved = paint([](int x, int) { return x < 101 ? 20 : 230; });
+  const PixelCounts c = count_matches(moved, golden, 1, 4);
+  EXPECT_EQ(c.over_threshold, kSize);  // the column x = 100
+  EXPECT_EQ(c.edge, kSize);
+  EXPECT_EQ(c.unexplained, 0);
+  EXPECT_EQ(match_pixel(moved, golden, 100, 7, 1, 4), PixelMatch::edge);
+}
+
+TEST(PixelMatch, AnEdgeTwoPixelsAwayIsUnexplained) {
+  const Image golden = paint([](int x, int) { return x < 100 ? 20 : 230; });
+  const Image moved = paint([](int x, int) { return x < 102 ? 20 : 230; });
+  EXPECT_EQ(match_pixel(moved, golden, 101, 7, 1, 4), PixelMatch::unexplained);
+}
+
+TEST(PixelMatch, AFewEdgePixelsPassAShapeOnePercentSmallerFails) {
+  const Image golden = disc(80);
+  Image few = golden;  // four pixels on the rim flipped, as a tie rule or sub-pixel precision does
+  for (int x : {128, 129}) {
+    for (int y : {47, 208}) {
+      std::uint8_t* p = few.pixel(x, y);
+      p[0] = p[1] = p[2] = p[0] == 230 ? 20 : 230;
+    }
+  }
+  const CompareResult ok = compare_images(few, golden, budgets());
+  EXPECT_TRUE(ok.passed);
+  EXPECT_EQ(ok.edge_pixels, 4);
+  const CompareResult smaller = compare_images(disc(79.2), golden, budgets());
+  EXPECT_FALSE(smaller.passed);
+  EXPECT_EQ(smaller.failing_pixels, 0);  // every pixel is explained, but far too many of them
+  EXPECT_GT(smaller.edge_pixels, 64);
+}
+
+TEST(PixelMatch, ARampOneLsbOffPassesTwoLsbOffOnAFlatAreaFails) {
+  const Image ramp = paint([](int x, int) { return 20 + x / 2; });  // 1 LSB every other pixel
+  const Image ramp_up_one = paint([](int x, int) { return 21 + x / 2; });
+  EXPECT_EQ(count_matches(ramp_up_one, ramp, 1, 4).over_threshold, 0);
+  // 2 LSB per pixel between flat margins, and the same ramp one pixel to the left.
+  const Image steep = paint([](int x, int) { return 2 * std::clamp(x, 20, 120); });
+  const Image steep_shifted = paint([](int x, int) { return 2 * std::clamp(x + 1, 20, 120); });
+  const PixelCounts shifted = count_matches(steep_shifted, steep, 1, 4);
+  EXPECT_EQ(shifted.unexplained, 0);
+  EXPECT_GT(shifted.ramp, 0);
+  const Image flat = paint([](int, int) { return 128; });
+  Image flat_off = flat;
+  flat_off.pixel(40, 40)[1] = 130;
+  EXPECT_EQ(match_pixel(flat_off, flat, 40, 40, 1, 4), PixelMatch::unexplained);
+  EXPECT_FALSE(compare_images(flat_off, flat, budgets()).passed);
+}
+
+TEST(PixelMatch, ARampTenLsbOffIsUnexplained) {
+  // Two splits of a quad with four vertex colours differ by up to 10 LSB on a gentle ramp.
+  const Image ramp = paint([](int x, int) { return 20 + x / 2; });
+  const Image off = paint([](int x, int y) { return 20 + x / 2 + (y > 100 && y < 120 ? 10 : 0); });
+  const PixelCounts c = count_matches(off, ramp, 1, 4);
+  EXPECT_EQ(c.unexplained, 19 * kSize);
+}
+
+TEST(PixelMatch, AVanishedLineIsUnexplained) {
+  const Image golden = paint([](int x, int) { return x == 60 ? 255 : 0; });
+  const Image without = paint([](int, int) { return 0; });
+  // Frame against golden alone would pass: black lies beside the line. Golden against frame fails.
+  EXPECT_EQ(match_pixel(without, golden, 60, 10, 1, 4), PixelMatch::unexplained);
+  const Image moved = paint([](int x, int) { return x == 61 ? 255 : 0; });
+  EXPECT_EQ(count_matches(moved, golden, 1, 4).unexplained, 0);
+}
+
+}  // namespace
+}  // namespace cglab
