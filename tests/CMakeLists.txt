@@ -77,7 +77,8 @@ add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
 set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 # The same goldens on two other rasterizers (label cross): llvmpipe with 128-bit vectors and
 # softpipe, each with its wrong renders. The variants still known to fail on softpipe are listed,
-# with why, in tests/golden/cross_pending_softpipe.tsv (each must still fail there).
+# with why, in tests/golden/cross_pending_softpipe.tsv (each must still fail there); the pictures
+# meant to differ are checked by their metrics (tests/golden/cross_metrics.tsv).
 if(CGLAB_HAVE_OSMESA)
   foreach(renderer llvmpipe128 softpipe)
     set(cross_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.txt
@@ -88,6 +89,7 @@ if(CGLAB_HAVE_OSMESA)
     else()
       set(cross_env LP_NATIVE_VECTOR_WIDTH=128)
     endif()
+    list(APPEND cross_args --metrics ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_metrics.tsv)
     add_test(NAME cross.${renderer} COMMAND golden_tests ${cross_args} --backend osmesa)
     add_test(NAME cross.${renderer}.wrong_renders COMMAND golden_tests ${cross_args}
              --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)

@@ -2,6 +2,7 @@
 // their variants, the renders of one demo on one backend in one process (--batch), and the
 // comparison with golden/<demo>/<variant>.png.
 #pragma once
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct Render {
   std::string renderer;                   // GL_RENDERER
   int context = 0;                        // which of the batch's contexts drew it (1, 2, ...)
   std::string section, summary, meaning;  // the demo's lecture section and summary, the variant's text
+  std::map<std::string, double> metrics;  // its --json metrics that are numbers
   bool rendered() const { return error.empty(); }
 };
 

@@ -6,7 +6,8 @@
 // every other variant of the same demo in one context and must be, byte for byte, the variant
 // rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
 // this check catches a leak. With --pending FILE (label cross: the goldens on another rasterizer)
-// the variants FILE lists must still fail: known failures, each with its reason.
+// the variants FILE lists must still fail: known failures, each with its reason; with --metrics
+// FILE the variants it lists are checked by their metrics instead of their pixels.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +28,61 @@ std::string out_dir;
 // the renderer of this run; each must still fail, so the list stays exact.
 std::map<std::string, std::string> pending;
 std::string pending_file;
+
+// --metrics FILE (label cross): "demo<TAB>variant<TAB>metric<TAB>low<TAB>high<TAB>why" lines. A picture
+// whose pixels are meant to differ between rasterizers (z-fighting stripes, quantised depth) is
+// checked on another rasterizer by what it teaches: each metric of its --json within [low, high];
+// its wrong renders must miss at least one bound.
+struct MetricBound {
+  std::string metric;
+  double low = 0, high = 0;
+  std::string why;
+};
+std::map<std::string, std::vector<MetricBound>> metric_checks;
+std::string metrics_file;
+
+std::map<std::string, std::vector<MetricBound>> read_metric_checks(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw RuntimeError("cannot read " + file);
+  std::map<std::string, std::vector<MetricBound>> checks;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string demo, variant, low, high;
+    MetricBound b;
+    std::getline(fields, demo, '\t');
+    std::getline(fields, variant, '\t');
+    std::getline(fields, b.metric, '\t');
+    std::getline(fields, low, '\t');
+    std::getline(fields, high, '\t');
+    std::getline(fields, b.why);
+    try {
+      b.low = std::stod(low);
+      b.high = std::stod(high);
+    } catch (const std::exception&) {
+      throw RuntimeError("malformed line in " + file + ": " + line);
+    }
+    if (demo.empty() || variant.empty() || b.metric.empty() || b.why.empty() || !(b.low <= b.high))
+      throw RuntimeError("malformed line in " + file + ": " + line);
+    checks[demo + "/" + variant].push_back(b);
+  }
+  return checks;
+}
+
+// The bounds a render misses, one line each.
+std::string missed_bounds(const Render& r, const std::vector<MetricBound>& bounds) {
+  std::string missed;
+  for (const MetricBound& b : bounds) {
+    const auto m = r.metrics.find(b.metric);
+    if (m == r.metrics.end()) {
+      missed += "\n  " + b.metric + " is not a number (" + b.why + ")";
+    } else if (!(m->second >= b.low && m->second <= b.high)) {
+      missed += "\n  " + b.metric + " = " + std::to_string(m->second) + " outside [" + std::to_string(b.low) + ", " +
+                std::to_string(b.high) + "] (" + b.why + ")";
+    }
+  }
+  return missed;
+}
 
 std::map<std::string, std::string> read_pending(const std::string& file) {
   std::ifstream in(file);
@@ -105,6 +161,17 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
   // cannot match its golden either.
   if (!expect_pass && !pending_file.empty() && !r->rendered()) GTEST_SKIP() << r->error;
   ASSERT_TRUE(r->rendered()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << r->error;
+  const auto by_metrics = metric_checks.find(shared->demo + "/" + variant);
+  if (by_metrics != metric_checks.end()) {
+    const std::string missed = missed_bounds(*r, by_metrics->second);
+    if (expect_pass) {
+      EXPECT_TRUE(missed.empty()) << shared->demo << "/" << variant << " on " << r->renderer << ":" << missed;
+    } else {
+      EXPECT_FALSE(missed.empty()) << shared->demo << "/" << variant << " with a wrong render (" << why
+                                   << ") still holds every metric bound on " << r->renderer;
+    }
+    return;
+  }
   const std::string& png = shared->jobs[i].out_png;
   const Check c = check(paths, shared->demo, variant, png);
   if (expect_pass && known != pending.end()) {
@@ -331,6 +398,8 @@ int main(int argc, char** argv) {
       wrong_renders = value;
     else if (flag == "--pending")
       pending_file = value;
+    else if (flag == "--metrics")
+      metrics_file = value;
     else {
       std::cerr << "golden_tests: usage: unknown option " << flag << "\n";
       return 2;
@@ -339,12 +408,13 @@ int main(int argc, char** argv) {
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
       int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
     std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
-                 "FILE | --state-leaks) [--pending FILE]\n";
+                 "FILE | --state-leaks) [--pending FILE] [--metrics FILE]\n";
     return 2;
   }
   try {
     if (demos(paths).empty()) throw cglab::RuntimeError("the demo list " + paths.demo_list + " is empty");
     if (!pending_file.empty()) pending = read_pending(pending_file);
+    if (!metrics_file.empty()) metric_checks = read_metric_checks(metrics_file);
     if (!backend.empty()) register_goldens(backend);
     if (!wrong_renders.empty()) {
       register_wrong_renders(wrong_renders);
