@@ -154,7 +154,7 @@ class AccumOps final : public cglab::Demo {
         std::nth_element(per_op.begin(), per_op.begin() + kPairs / 2, per_op.end());
         cglab::ParamValues params(info_params_);
         for (const auto& [k, value] : timed) params.set(k, value);
-        runner.row("op", v.name + "_" + path, tn, table_picture(tn.image, params),
+        runner.row("op", v.name, tn, table_picture(tn.image, params),
                    {{"native", std::string(path) == "native" ? 1.0 : 0.0},
                     {"steps", double(steps)},
                     {"ms_per_op", per_op[kPairs / 2]}});

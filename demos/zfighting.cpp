@@ -212,12 +212,11 @@ class ZFighting final : public cglab::Demo {
         scene.separation = scene.predicted_separation(bits, height);
         const cglab::BenchSample at = render(scene);
         const double measured = zf::measured_separation(scene, bits, height, [&](auto& s) { return render(s).image; });
-        runner.row("min_separation", "depth_bits=" + std::to_string(bits) + " near=" + number(near), at, at.image,
+        runner.row("near", number(near), at, at.image,
                    {{"depth_bits", bits},
-                    {"near", near},
-                    {"measured", measured},
-                    {"predicted", scene.separation},
-                    {"first_order", cglab::depth::first_order_step(scene.farthest(), near, 100, bits)},
+                    {"measured_separation", measured},
+                    {"predicted_separation", scene.separation},
+                    {"first_order_step", cglab::depth::first_order_step(scene.farthest(), near, 100, bits)},
                     {"red_pixels_at_predicted", double(zf::look_at(at.image, scene).red)}});
       }
     }

@@ -52,7 +52,7 @@ target_link_libraries(misreading_demo PRIVATE cglab_app)
 cglab_test_folder(cli cli)
 add_dependencies(cli_tests misreading_demo)
 target_link_libraries(cli_tests PRIVATE cglab_process nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+target_compile_definitions(cli_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin" CGLAB_VERSION="${PROJECT_VERSION}"
                            CGLAB_DEMO_LIST="${CMAKE_BINARY_DIR}/demos.txt"
                            CGLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden" CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
 

@@ -4,7 +4,8 @@
 //            folder of index.html, report.json and exercises.html (tools/gallery.h), "[n/N] demo/variant"
 //            as it goes, the failures and the counts at the end; exit 1 when any image differs.
 //   golden:  render on osmesa (egl without OSMesa) and rewrite only the goldens that are missing or fail (never in CI).
-//   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv, plotted into
+//   bench:   every demo's --bench on every headless backend into <out>/<demo>.csv (none for a demo
+//            without a quality sweep), plotted into
 //            <out>/<demo>.png by <plots>/<demo>.gp where the demo has such a gnuplot script, and the
 //            cost of a render process against a bare OSMesa program into <out>/process.csv (the
 //            programs take turns run by run). --only DEMO benches one demo and skips the process cost;
@@ -225,6 +226,9 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// What a demo without a quality sweep answers --bench with (exit 2; app/bench_runner.h).
+constexpr const char* kNoSweep = "has no quality sweep";
+
 // <plots>/<demo>.gp, run as gnuplot -e "csv='<out>/<demo>.csv'; png='<out>/<demo>.png'" <script>.
 void plot(const std::string& script, const std::string& csv, const std::string& png) {
   const ProcessResult r = run_process({"gnuplot", "-e", "csv='" + csv + "'; png='" + png + "'", script});
@@ -244,11 +248,15 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
   }
   for (const auto& demo : benched) {
     std::ostringstream csv;
-    bool header = false;
+    bool header = false, sweep = true;
     for (const auto& backend : backends(paths, demo)) {
       if (backend == "window") continue;
       const ProcessResult r =
           run_process({paths.bin_dir + "/" + demo, "--backend", backend, "--bench", "--size", bench_size});
+      if (r.exit_code == 2 && r.err.find(kNoSweep) != std::string::npos) {
+        sweep = false;
+        break;
+      }
       if (r.exit_code != 0) throw RuntimeError(demo + " --bench on " + backend + " failed: " + r.err);
       std::istringstream rows(r.out);
       std::string line;
@@ -257,11 +265,20 @@ int bench(const Paths& paths, const std::string& bare_osmesa, const std::string&
       header = true;
       while (std::getline(rows, line)) csv << line << "\n";
     }
+    if (!sweep) {  // no CSV and no plot, also none left from an earlier run
+      std::filesystem::remove(out + "/" + demo + ".csv");
+      std::filesystem::remove(out + "/" + demo + ".png");
+      std::cout << "== " << demo << ": no quality sweep\n";
+      continue;
+    }
     write_text_atomic(out + "/" + demo + ".csv", csv.str());
     std::cout << "== " << demo << "\n" << csv.str();
     const std::string script = plots + "/" + demo + ".gp";
-    if (!plots.empty() && std::filesystem::exists(script))
+    if (!plots.empty() && std::filesystem::exists(script)) {
       plot(script, out + "/" + demo + ".csv", out + "/" + demo + ".png");
+    } else if (!plots.empty()) {
+      std::cout << "no plot: " << script << " does not exist\n";
+    }
   }
   if (!only.empty()) return 0;
   // The cost of one headless render process, start to PNG written, against the bare OSMesa

@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/files.h"
+#include "core/user_text.h"
 
 namespace cglab {
 
@@ -55,7 +56,9 @@ BatchLine parse_line(const nlohmann::json& j) {
       if (!value.is_boolean()) throw UsageError("fresh must be true or false");
       line.fresh = value.get<bool>();
     } else {
-      throw UsageError("unknown key '" + key + "' (known: variant, set, time, size, out, compare, diff, fresh)");
+      throw UsageError("unknown key " + quoted_input(key) +
+                       did_you_mean(key, {"variant", "set", "time", "size", "out", "compare", "diff", "fresh"}) +
+                       " (known: variant, set, time, size, out, compare, diff, fresh)");
     }
   }
   return line;

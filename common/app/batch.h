@@ -17,7 +17,7 @@ namespace cglab {
 
 struct BatchLine {
   int number = 0;  // 1-based, in the file
-  std::string variant;
+  std::optional<std::string> variant;
   Settings settings;
   double time = 0;
   std::optional<std::string> size;

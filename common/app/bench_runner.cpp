@@ -16,10 +16,20 @@ namespace {
 const std::vector<std::string> kFixedColumns = {"backend",      "knob",          "value",
                                                 "ms_per_frame", "rms_error_lsb", "max_error_lsb"};
 
+bool plain_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(),
+                                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
 bool plain_column_name(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  }) && std::find(kFixedColumns.begin(), kFixedColumns.end(), name) == kFixedColumns.end();
+  return plain_name(name) && std::find(kFixedColumns.begin(), kFixedColumns.end(), name) == kFixedColumns.end();
+}
+
+// One value per cell: a name or a number (no separators, spaces or packed key=value pairs).
+bool plain_value(const std::string& value) {
+  return !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '+';
+  });
 }
 
 class SweepRunner final : public BenchRunner {
@@ -69,7 +79,10 @@ class SweepRunner final : public BenchRunner {
     csv_.row(knob, value, sample.ms_per_frame, image_error(sample.image, reference), extra);
   }
 
-  void finish() { csv_.finish(); }
+  void finish() {
+    if (!csv_.rows()) throw UsageError("--bench: " + selection_.info().name + " has no quality sweep to bench");
+    csv_.finish();
+  }
 
  private:
   const Selection& selection_;
@@ -88,14 +101,14 @@ void run_bench(const Selection& selection, const std::string& backend, int width
   runner.finish();
 }
 
-void Demo::bench(BenchRunner& runner) {
-  // Without a quality knob the sweep is the current variant's frame time; its error is 0 by definition.
-  const BenchSample sample = runner.measure({});
-  runner.row("variant", "current", sample, sample.image);
-}
+void Demo::bench(BenchRunner&) {}  // no quality knob: nothing to sweep
 
 void BenchCsv::row(const std::string& knob, const std::string& value, double ms_per_frame, const ImageError& error,
                    const Metrics& extra) {
+  if (!plain_name(knob) || !plain_value(value)) {
+    throw InternalError("bench row " + knob + "=" + value +
+                        ": a knob is a plain name and its value one name or number");
+  }
   std::vector<std::string> names;
   for (const auto& [name, v] : extra) names.push_back(name);
   if (!extra_names_) {
@@ -110,6 +123,7 @@ void BenchCsv::row(const std::string& knob, const std::string& value, double ms_
        << error.max_lsb;
   for (const auto& [name, v] : extra) out_ << "," << v;
   out_ << "\n";
+  ++rows_;
 }
 
 void BenchCsv::finish() {

@@ -14,9 +14,11 @@
 
 #include "app/demo.h"
 #include "app/program.h"
+#include "app/version.h"
 #include "backends/backend.h"
 #include "core/errors.h"
 #include "core/image.h"
+#include "core/user_text.h"
 
 namespace cglab {
 
@@ -27,10 +29,38 @@ const char* kControls =
     "parameter panel, S save a screenshot (<demo>-<variant>-N.png), Space pause the animation.\n"
     "Exit codes: 0 ok, 1 comparison failed or runtime error, 2 usage error.\n";
 
+// --help's examples, with this demo's own variant and parameter names.
+std::string examples(const DemoInfo& info) {
+  const std::string& first = info.variants.front().name;
+  const std::string& last = info.variants.back().name;
+  std::string set;
+  if (!info.params.empty()) set = " --set " + info.params.front().name + "=" + info.params.front().default_value;
+  const std::string n = "  " + info.name;
+  return "Examples:\n" + n + " --variant " + last +
+         "\n      in a window; the panel changes the variant and the parameters live\n" + n + " --headless --variant " +
+         first + set + " --out " + first + ".png\n      off-screen, a parameter given with --set, the frame as PNG\n" +
+         n + " --list-variants --long\n      every variant and what it shows\n" + n + " --variant " + last +
+         " --list-params\n      the parameters with their values in that variant\n" + n +
+         " --headless --size 256x256 --variant " + first + " --compare golden/" + info.name + "/" + first +
+         ".png --json\n      compared with its golden (the goldens are 256x256), the numbers as JSON\n";
+}
+
+// An argument CLI11 did not take: an unknown option, suggesting the nearest known one.
+[[noreturn]] void refuse_extra(const CLI::App& app, const std::string& extra) {
+  if (extra.rfind("-", 0) != 0) throw UsageError("unexpected argument " + quoted_input(extra));
+  const std::string typed = extra.substr(0, extra.find('='));
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const auto& name : option->get_lnames()) names.push_back("--" + name);
+  }
+  throw UsageError("unknown option " + quoted_input(typed) + did_you_mean(typed, names) + " (see --help)");
+}
+
 // The checks CLI11 cannot express: options that exclude or need each other.
 void check_combinations(const CLI::App& app, const Options& o) {
   const auto given = [&](const char* option) { return app.get_option(option)->count() > 0; };
   if (o.headless && !o.backend.empty()) throw UsageError("--headless and --backend exclude each other");
+  if (o.long_listing && !o.list_variants) throw UsageError("--long is for --list-variants");
   for (const char* path_option : {"--out", "--compare", "--diff", "--batch"}) {
     if (given(path_option) && app.get_option(path_option)->as<std::string>().empty())
       throw UsageError(std::string(path_option) + ": empty path");
@@ -43,7 +73,7 @@ void check_combinations(const CLI::App& app, const Options& o) {
   if (!std::isfinite(o.time)) throw UsageError("--time must be a finite number");
   if (!o.batch.empty()) {
     for (const char* option : {"--variant", "--set", "--time", "--out", "--compare", "--diff", "--json", "--bench",
-                               "--list-variants", "--list-params", "--list-backends"}) {
+                               "--list-variants", "--long", "--list-params", "--list-backends"}) {
       if (given(option))
         throw UsageError(std::string("--batch takes each render's settings from its file, not ") + option);
     }
@@ -81,10 +111,11 @@ int check_stdout(const std::string& name, int code) {
 std::pair<int, int> parse_size(const std::string& text, const std::string& what) {
   static const std::regex form("([0-9]{1,6})x([0-9]{1,6})");
   std::smatch m;
-  if (!std::regex_match(text, m, form)) throw UsageError(what + " expects WxH (e.g. 256x256), got '" + text + "'");
+  if (!std::regex_match(text, m, form))
+    throw UsageError(what + " expects WxH (e.g. 256x256), got " + quoted_input(text));
   const int width = std::stoi(m[1]), height = std::stoi(m[2]);
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-    throw UsageError(what + " " + text + ": each side must be 1.." + std::to_string(kMaxImageSide));
+    throw UsageError(what + " " + quoted_input(text) + ": each side must be 1.." + std::to_string(kMaxImageSide));
   }
   return {width, height};
 }
@@ -114,16 +145,18 @@ namespace {
 int run_demo_unchecked(const std::string& name, int argc, char** argv, const DemoFactory& factory) {
   try {
     Options o;
-    std::string size = "512x512";
+    std::string size = "512x512", variant;
     const auto info = factory()->info();
     CLI::App app(info.name + " — lecture " + info.section + ": " + info.summary, info.name);
     app.add_option("--backend", o.backend, "window|osmesa|egl (default window)")
         ->check(CLI::IsMember({"window", "osmesa", "egl"}));
     app.add_flag("--headless", o.headless, "render off-screen: osmesa, or egl where OSMesa is not built");
-    app.add_option("--variant", o.variant, "variant to render (default: the first)");
+    app.add_option("--variant", variant, "variant to render (default: the first)");
     app.add_flag("--list-variants", o.list_variants, "print one variant name per line");
+    app.add_flag("--long", o.long_listing, "with --list-variants: each name, a tab and what the variant shows");
     app.add_flag("--list-params", o.list_params,
-                 "print one line per parameter: name, default, min|choices, max, meaning");
+                 "print one line per parameter: name, its value in the variant (with --set), min|choices, max, "
+                 "meaning");
     app.add_flag("--list-backends", o.list_backends, "print the backends this build has");
     app.add_option("--size", size, "WxH (default 512x512)");
     app.add_option("--time", o.time, "animation time of the rendered frame in seconds")->check(CLI::NonNegativeNumber);
@@ -143,7 +176,10 @@ int run_demo_unchecked(const std::string& name, int argc, char** argv, const Dem
     for (size_t i = 0; i < commands.size(); ++i) {
       app.add_option(commands[i].option, command_values[i], commands[i].help)->type_name(commands[i].value_name);
     }
-    app.footer(kControls);
+    bool version = false;
+    app.add_flag("--version", version, "print the version and the commit it was built from");
+    app.footer(examples(info) + kControls);
+    app.allow_extras();  // refused below, with the nearest known option
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -152,6 +188,12 @@ int run_demo_unchecked(const std::string& name, int argc, char** argv, const Dem
     } catch (const CLI::ParseError& e) {
       throw UsageError(e.what());
     }
+    if (!app.remaining().empty()) refuse_extra(app, app.remaining().front());
+    if (version) {
+      std::cout << info.name << " (cglab) " << version_text() << "\n";
+      return 0;
+    }
+    if (app.get_option("--variant")->count() > 0) o.variant = variant;
     check_combinations(app, o);
     std::tie(o.width, o.height) = parse_size(size, "--size");
     for (size_t i = 0; i < commands.size(); ++i) {
@@ -164,14 +206,14 @@ int run_demo_unchecked(const std::string& name, int argc, char** argv, const Dem
     }
     Program program(factory, std::move(o));
     return program.run();
-  } catch (const UsageError& e) {
-    std::cerr << name << ": usage: " << e.what() << "\n";
+  } catch (const UsageError& e) {  // escaped(): whatever a message echoes, it stays one line
+    std::cerr << name << ": usage: " << escaped(e.what()) << "\n";
     return 2;
   } catch (const InternalError& e) {
-    std::cerr << name << ": internal error: " << e.what() << "\n";
+    std::cerr << name << ": internal error: " << escaped(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << escaped(e.what()) << "\n";
     return 1;
   }
 }

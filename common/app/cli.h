@@ -2,6 +2,7 @@
 // combinations. run_demo() (demo.h) parses, hands the options to the Program and turns each error
 // into its one line on stderr and its exit code.
 #pragma once
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,8 +12,8 @@ namespace cglab {
 struct Options {
   std::string backend;  // as given; Program::run resolves it with choose_backend
   bool headless = false;
-  std::string variant;
-  bool list_variants = false, list_params = false, list_backends = false;
+  std::optional<std::string> variant;  // none: the first
+  bool list_variants = false, long_listing = false, list_params = false, list_backends = false;
   int width = 512, height = 512;  // --size
   double time = 0;
   int frames = 0;

@@ -86,7 +86,7 @@ class Demo {
   virtual void draw(const Frame& frame) = 0;
   // Numbers for --json, read from GL after the frame (bracketed the same way).
   virtual Metrics metrics(const Frame&) { return {}; }
-  // The quality sweep of --bench. The default times every variant.
+  // The quality sweep of --bench. The default has none (--bench is then a usage error).
   virtual void bench(BenchRunner& runner);
   // Command-line actions of the demo's own (none by default).
   virtual std::vector<DemoCommand> commands() const { return {}; }

@@ -2,7 +2,9 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "backends/backend.h"
 #include "core/errors.h"
 #include "core/files.h"
+#include "core/user_text.h"
 
 namespace cglab {
 
@@ -38,6 +41,12 @@ std::string describe(const std::exception& error) {
   return dynamic_cast<const InternalError*>(&error) ? std::string("internal error: ") + error.what() : error.what();
 }
 
+// A variant text on one line of a listing: its line breaks become spaces.
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
 // One line of JSON; bytes that are not UTF-8 (a path, a GL string) become U+FFFD instead of an exception.
 std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
@@ -50,11 +59,15 @@ int Program::run() {
   selection_.select(selection_.find_variant(options_.variant));  // also checks --variant and --set for the listings
   const DemoInfo& info = selection_.info();
   if (options_.list_variants) {
-    for (const auto& v : info.variants) std::cout << v.name << "\n";
+    for (const auto& v : info.variants) {
+      std::cout << v.name;
+      if (options_.long_listing) std::cout << "\t" << one_line(v.meaning);
+      std::cout << "\n";
+    }
     return 0;
   }
   if (options_.list_params) {
-    for (const auto& p : info.params) std::cout << p.listing() << "\n";
+    for (const auto& p : info.params) std::cout << p.listing(selection_.params().text(p.name)) << "\n";
     return 0;
   }
   if (options_.list_backends) {
@@ -185,7 +198,7 @@ int Program::finish(const FrameRunner& runner, const Request& request, const Ren
   if (options_.json || request.line > 0) print_json(runner, request, rendered, setup_ms, context, compared);
   if (compared && !compared->passed) {
     std::cerr << selection_.info().name << ": " << selection_.where() << " on " << backend_ << " differs from "
-              << request.compare << ": " << describe(*compared) << "\n";
+              << quoted_input(request.compare) << ": " << describe(*compared) << "\n";
     return 1;
   }
   return 0;
@@ -201,6 +214,12 @@ CompareResult Program::compare(const Request& request, const Image& frame) const
                                   ? api.tolerance_for(table, selection_.info().name, selection_.variant_name())
                                   : Tolerance{.reason = "no tolerances.json beside the golden: exact match"};
   const Image golden = read_png(request.compare);
+  if (golden.width != frame.width || golden.height != frame.height) {
+    const std::string size = std::to_string(golden.width) + "x" + std::to_string(golden.height);
+    throw RuntimeError(quoted_input(request.compare) + " is " + size + ", the frame " + std::to_string(frame.width) +
+                       "x" + std::to_string(frame.height) + ": render it with " +
+                       (request.line > 0 ? "\"size\": \"" + size + "\"" : "--size " + size));
+  }
   CompareResult result = api.compare_images(frame, golden, tolerance);
   if (!request.diff.empty()) write_png_atomic(api.amplified_difference(frame, golden, tolerance), request.diff);
   return result;
@@ -227,7 +246,17 @@ void Program::print_json(const FrameRunner& runner, const Request& request, cons
                       {"stencil_bits", fb.stencil_bits},
                       {"accum_bits", fb.accum_bits},
                       {"samples", fb.samples}};
-  j["params"] = selection_.params().all();
+  nlohmann::json params = nlohmann::json::object();  // numbers as JSON numbers, choices as their names
+  for (const ParamSpec& spec : selection_.params().specs()) {
+    if (spec.is_choice) {
+      params[spec.name] = selection_.params().text(spec.name);
+    } else if (const double v = selection_.params().num(spec.name); v == std::trunc(v) && std::abs(v) < 0x1p53) {
+      params[spec.name] = static_cast<std::int64_t>(v);  // 100, not 100.0
+    } else {
+      params[spec.name] = v;
+    }
+  }
+  j["params"] = params;
   j["setup_ms"] = setup_ms;
   j["render_ms"] = rendered.render_ms;
   nlohmann::json metrics = nlohmann::json::object();
@@ -257,8 +286,8 @@ void Program::print_failure(const Request& request, const std::string& what) con
   const nlohmann::json j = {{"line", request.line}, {"demo", selection_.info().name},          {"variant", variant},
                             {"backend", backend_},  {"size", {request.width, request.height}}, {"error", what}};
   std::cout << dump(j) << std::endl;
-  std::cerr << selection_.info().name << ": error: --batch line " << request.line << " (" << variant << "): " << what
-            << "\n";
+  std::cerr << selection_.info().name << ": error: --batch line " << request.line << " (" << variant
+            << "): " << escaped(what) << "\n";
 }
 
 }  // namespace cglab

@@ -3,6 +3,7 @@
 // and the bench runner share one; each changes it only through these calls.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/demo.h"
@@ -20,8 +21,9 @@ class Selection {
   const Demo& demo() const { return *probe_; }
   std::unique_ptr<Demo> new_demo() const { return factory_(); }  // an instance for a context
 
-  // The variant named `name` (the first when empty); throws UsageError listing the known ones.
-  int find_variant(const std::string& name) const;
+  // The variant named `name` (the first when none is named); throws UsageError for an empty or
+  // unknown name, suggesting the nearest and listing the known ones.
+  int find_variant(const std::optional<std::string>& name) const;
   // The variant's preset over the defaults, then the overrides, then `settings`, then the demo's
   // validate(). Throws UsageError naming the rejected value or combination.
   ParamValues configured(int variant, const Settings& settings = {}) const;

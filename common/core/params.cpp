@@ -3,22 +3,17 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 #include "core/errors.h"
+#include "core/user_text.h"
 
 namespace cglab {
 
 namespace {
 
+// Exactly the value (shortest round-trip text): near=100 and far=100.0001 stay apart.
 std::string format_number(double v, bool integer) {
-  std::ostringstream out;
-  if (integer) {
-    out << static_cast<long long>(std::llround(v));
-  } else {
-    out << v;
-  }
-  return out.str();
+  return integer ? std::to_string(std::llround(v)) : shortest_number(v);
 }
 
 // Strict number parsing: the whole text must be a finite number.
@@ -47,6 +42,12 @@ std::string choice_list(const std::vector<Choice>& choices) {
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : "|") + c.name;
   return list;
+}
+
+std::vector<std::string> choice_names(const std::vector<Choice>& choices) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.push_back(c.name);
+  return names;
 }
 
 }  // namespace
@@ -87,26 +88,26 @@ std::string ParamSpec::validate(const std::string& text) const {
     for (const auto& c : choices) {
       if (c.name == text) return text;
     }
-    throw UsageError("parameter " + name + ": '" + text + "' is not one of " + choice_list(choices));
+    throw UsageError("parameter " + name + ": " + quoted_input(text) + " is not one of " + choice_list(choices) +
+                     did_you_mean(text, choice_names(choices)));
   }
   double v = 0;
   if (!parse_number(text, &v)) {
-    throw UsageError("parameter " + name + ": '" + text + "' is not a finite number");
+    throw UsageError("parameter " + name + ": " + quoted_input(text) + " is not a finite number");
   }
   if (integer && v != std::floor(v)) {
-    throw UsageError("parameter " + name + ": '" + text + "' is not an integer");
+    throw UsageError("parameter " + name + ": " + quoted_input(text) + " is not an integer");
   }
   if (v < min || v > max) {
-    throw UsageError("parameter " + name + ": " + text + " is outside [" + format_number(min, integer) + ", " +
-                     format_number(max, integer) + "]");
+    throw UsageError("parameter " + name + ": " + quoted_input(text) + " is outside [" + format_number(min, integer) +
+                     ", " + format_number(max, integer) + "]");
   }
   return format_number(v, integer);
 }
 
-std::string ParamSpec::listing() const {
-  if (is_choice) return name + "\t" + default_value + "\t" + choice_list(choices) + "\t\t" + meaning;
-  return name + "\t" + default_value + "\t" + format_number(min, integer) + "\t" + format_number(max, integer) + "\t" +
-         meaning;
+std::string ParamSpec::listing(const std::string& value) const {
+  if (is_choice) return name + "\t" + value + "\t" + choice_list(choices) + "\t\t" + meaning;
+  return name + "\t" + value + "\t" + format_number(min, integer) + "\t" + format_number(max, integer) + "\t" + meaning;
 }
 
 ParamValues::ParamValues(const std::vector<ParamSpec>& specs) : specs_(&specs) { reset(); }
@@ -131,14 +132,19 @@ std::string ParamValues::declared_names() const {
 
 void ParamValues::set(const std::string& name, const std::string& text) {
   const ParamSpec* s = find(name);
-  if (!s) throw UsageError("unknown parameter '" + name + "' (known: " + declared_names() + ")");
+  if (!s) {
+    std::vector<std::string> names;
+    for (const auto& spec : *specs_) names.push_back(spec.name);
+    throw UsageError("unknown parameter " + quoted_input(name) + did_you_mean(name, names) +
+                     " (known: " + declared_names() + ")");
+  }
   values_[name] = s->validate(text);
 }
 
 std::pair<std::string, std::string> parse_assignment(const std::string& key_equals_value) {
   const auto eq = key_equals_value.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw UsageError("--set expects KEY=VALUE, got '" + key_equals_value + "'");
+    throw UsageError("--set expects KEY=VALUE, got " + quoted_input(key_equals_value));
   }
   return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
 }

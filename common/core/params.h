@@ -29,8 +29,9 @@ struct ParamSpec {
 
   // Parses and checks `text`; throws UsageError naming the parameter and the allowed values.
   std::string validate(const std::string& text) const;
-  // The --list-params line: name, default, min, max, meaning (or name, default, a|b|c, "", meaning).
-  std::string listing() const;
+  // The --list-params line: name, value, min, max, meaning (or name, value, a|b|c, "", meaning),
+  // with the value a run uses (its variant's preset and --set over the default).
+  std::string listing(const std::string& value) const;
 };
 
 using Settings = std::vector<std::pair<std::string, std::string>>;  // parameter name, value

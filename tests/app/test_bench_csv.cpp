@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "app/bench_runner.h"
 #include "core/errors.h"
@@ -43,6 +45,23 @@ TEST(BenchCsv, OtherNamesInALaterRowAreAnInternalError) {
   EXPECT_THROW(csv.row("k", "2", 1, ImageError{}, {{"b", 1}}), InternalError);
   EXPECT_THROW(csv.row("k", "3", 1, ImageError{}, {}), InternalError);
   EXPECT_THROW(csv.row("k", "4", 1, ImageError{}, {{"a", 1}, {"b", 2}}), InternalError);
+}
+
+// One value per cell: a knob's value packing several (zfighting's "depth_bits=16 near=0.1" was
+// one) is the demo's mistake; the extra columns carry the others.
+TEST(BenchCsv, AKnobAndItsValueArePlain) {
+  for (const auto& [knob, value] : std::vector<std::pair<std::string, std::string>>{
+           {"min_separation", "depth_bits=16 near=0.1"}, {"near", "0.1,0.2"}, {"two words", "1"}, {"near", ""}}) {
+    std::ostringstream out;
+    BenchCsv csv(out, "osmesa");
+    EXPECT_THROW(csv.row(knob, value, 1, ImageError{}, {}), InternalError) << knob << "=" << value;
+    EXPECT_EQ(out.str(), "") << value;
+  }
+  std::ostringstream out;
+  BenchCsv csv(out, "osmesa");
+  csv.row("framebuffer", "depth24+stencil8", 1, ImageError{}, {});
+  csv.row("near", "1e-05", 1, ImageError{}, {});
+  EXPECT_EQ(csv.rows(), 2);
 }
 
 TEST(BenchCsv, ColumnNamesMustBePlain) {

@@ -102,7 +102,7 @@ TEST(Batch, EachLineGivesThePictureOfItsOwnProcess) {
     EXPECT_EQ(b.height, a.height);
     EXPECT_TRUE(a.rgb == b.rgb) << "batch line " << 2 * i + 1 << " differs from its own process";
   }
-  EXPECT_EQ(lines[1]["params"]["star_radius"], "0.8");
+  EXPECT_EQ(lines[1]["params"]["star_radius"], 0.8);
   EXPECT_EQ(lines[2]["size"], nlohmann::json::array({64, 48}));
 }
 

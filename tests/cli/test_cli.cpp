@@ -126,6 +126,104 @@ TEST_P(EveryDemo, WindowWithoutDisplayIsARuntimeError) {
   EXPECT_FALSE(exists(out));
 }
 
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> split_words(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// Every example of --help runs as printed (the window's left out): the golden it names is in
+// golden/, what it writes goes to the scratch folder.
+TEST_P(EveryDemo, HelpExamplesRun) {
+  const ProcessResult help = run_demo(GetParam(), {"--help"});
+  ASSERT_EQ(help.exit_code, 0);
+  ASSERT_NE(help.out.find("\nExamples:\n"), std::string::npos) << help.out;
+  int ran = 0;
+  for (const std::string& line : lines_of(help.out)) {
+    std::vector<std::string> words = split_words(line);
+    if (line.rfind("  " + GetParam() + " ", 0) != 0 || words.size() < 2) continue;
+    const bool headless = std::find(words.begin(), words.end(), "--headless") != words.end();
+    if (!headless && words[1].rfind("--list", 0) != 0 &&
+        std::find(words.begin(), words.end(), "--list-params") == words.end())
+      continue;
+    words.erase(words.begin());
+    for (size_t i = 0; i + 1 < words.size(); ++i) {
+      if (words[i] == "--out") words[i + 1] = scratch + "/example-" + words[i + 1];
+      if (words[i] == "--compare") words[i + 1] = golden_dir + words[i + 1].substr(std::string("golden").size());
+    }
+    const ProcessResult r = run_demo(GetParam(), words);
+    EXPECT_EQ(r.exit_code, 0) << line << "\n" << r.err;
+    EXPECT_FALSE(r.out.empty() && line.find("--out") == std::string::npos) << line;
+    ++ran;
+  }
+  EXPECT_GE(ran, 4) << help.out;
+}
+
+// --list-variants --long: each name, a tab, what the variant shows (the text --json gives).
+// --list-params --variant V: the values V renders with, as --json reports them, numbers as JSON
+// numbers; every metric of every variant is a JSON number (never null, never a string).
+TEST_P(EveryDemo, ListingsAndJsonShowTheVariantsValues) {
+  const ProcessResult names = run_demo(GetParam(), {"--list-variants"});
+  const ProcessResult described = run_demo(GetParam(), {"--list-variants", "--long"});
+  ASSERT_EQ(described.exit_code, 0) << described.err;
+  const std::vector<std::string> variants = lines_of(names.out);
+  const std::vector<std::string> rows = lines_of(described.out);
+  ASSERT_EQ(rows.size(), variants.size());
+  std::string batch_text;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), '\t'), 1) << rows[i];
+    EXPECT_EQ(rows[i].substr(0, rows[i].find('\t')), variants[i]);
+    batch_text += nlohmann::json({{"variant", variants[i]}}).dump() + "\n";
+  }
+  const std::string batch = scratch + "/" + GetParam() + "-every-variant.batch";
+  std::ofstream(batch) << batch_text;
+  const ProcessResult rendered = run_demo(GetParam(), {"--headless", "--size", "256x256", "--batch", batch});
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  const std::vector<std::string> json_lines = lines_of(rendered.out);
+  ASSERT_EQ(json_lines.size(), variants.size());
+  for (size_t i = 0; i < variants.size(); ++i) {
+    const auto j = nlohmann::json::parse(json_lines[i]);
+    const std::string where = GetParam() + "/" + variants[i];
+    std::string meaning = j["variant_meaning"];
+    std::replace(meaning.begin(), meaning.end(), '\n', ' ');
+    EXPECT_EQ(rows[i].substr(rows[i].find('\t') + 1), meaning) << where;
+    for (const auto& [name, value] : j["metrics"].items()) {
+      EXPECT_TRUE(value.is_number()) << where << " metric " << name << " is " << value.dump();
+    }
+    const ProcessResult params = run_demo(GetParam(), {"--list-params", "--variant", variants[i]});
+    ASSERT_EQ(params.exit_code, 0) << params.err;
+    for (const std::string& line : lines_of(params.out)) {
+      const std::string name = line.substr(0, line.find('\t'));
+      const std::string rest = line.substr(name.size() + 1);
+      const std::string value = rest.substr(0, rest.find('\t'));
+      const std::string third = rest.substr(value.size() + 1, rest.find('\t', value.size() + 1) - value.size() - 1);
+      const bool choice = third.find_first_not_of("0123456789.-+e") != std::string::npos;
+      ASSERT_TRUE(j["params"].contains(name)) << where << " " << name;
+      if (choice) {
+        EXPECT_EQ(j["params"][name], value) << where << " " << name;
+      } else {
+        EXPECT_TRUE(j["params"][name].is_number()) << where << " " << name << " is " << j["params"][name].dump();
+        EXPECT_EQ(j["params"][name].get<double>(), std::stod(value)) << where << " " << name;
+      }
+    }
+  }
+}
+
+TEST_P(EveryDemo, VersionNamesTheProjectVersion) {
+  const ProcessResult r = run_demo(GetParam(), {"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind(GetParam() + " (cglab) " CGLAB_VERSION, 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
 INSTANTIATE_TEST_SUITE_P(Cli, EveryDemo, testing::ValuesIn(demo_names()),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
@@ -209,6 +307,100 @@ TEST(InternalErrors, TheDemosMistakesAreNotBlamedOnTheUser) {
   const ProcessResult user = run_demo("misreading_demo", {"--headless", "--size", "8x8", "--set", "levle=1"});
   expect_one_line_failure(user, 2, "--set levle=1");
   EXPECT_NE(user.err.find("usage: unknown parameter 'levle'"), std::string::npos) << user.err;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// A close miss of an option, a variant, a parameter or a choice names the nearest one.
+TEST(Typos, SuggestTheNearestName) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--varaint", "stencil_buffer"}, "unknown option '--varaint' (did you mean '--variant'?)"},
+      {{"--sise=64x64"}, "unknown option '--sise' (did you mean '--size'?)"},
+      {{"--variant", "stencil_bufer"}, "unknown variant 'stencil_bufer' (did you mean 'stencil_buffer'?)"},
+      {{"--set", "star_radus=0.5"}, "unknown parameter 'star_radus' (did you mean 'star_radius'?)"},
+      {{"--set", "func=notequl"}, "(did you mean 'notequal'?)"}};
+  for (auto [args, message] : cases) {
+    args.push_back("--headless");
+    const ProcessResult r = run_demo("stencil_mask", args);
+    expect_one_line_failure(r, 2, args[0]);
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  const ProcessResult far = run_demo("stencil_mask", {"--headless", "--variant", "qqqqq"});
+  expect_one_line_failure(far, 2, "no near name");
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
+// Text the user typed, echoed in a message, keeps the message on one line (control characters
+// escaped); on the command line and in a batch line.
+TEST(Messages, EchoedControlCharactersStayOnOneLine) {
+  const std::string batch = scratch + "/control-characters.batch";
+  std::ofstream(batch) << R"({"variant": "bad\nname"})"
+                       << "\n";
+  const std::string key_batch = scratch + "/control-key.batch";
+  std::ofstream(key_batch) << R"({"vari\nant": "x"})"
+                           << "\n";
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{{"--variant", "bad\nname"},
+                                                                                    {"--variant", "bad\r\x1b[2Kname"},
+                                                                                    {"--set", "star\nradius=1"},
+                                                                                    {"--set", "star_radius=1\n2"},
+                                                                                    {"--set", "func=a\nb"},
+                                                                                    {"--set", "no\nequals"},
+                                                                                    {"--size", "64\nx64"},
+                                                                                    {"--out", "/no/such\nfolder/x.png"},
+                                                                                    {"--bad\noption"},
+                                                                                    {"stray\nargument"},
+                                                                                    {"--batch", batch},
+                                                                                    {"--batch", key_batch}}) {
+    std::vector<std::string> with = args;
+    with.push_back("--headless");
+    const ProcessResult r = run_demo("stencil_mask", with);
+    expect_one_line_failure(r, 2, args[0] + " " + (args.size() > 1 ? args[1] : ""));
+    EXPECT_NE(r.err.find("\\"), std::string::npos) << "the control character is not shown escaped: " << r.err;
+  }
+}
+
+TEST(Messages, AnEmptyVariantNameIsRefused) {
+  expect_one_line_failure(run_demo("stencil_mask", {"--headless", "--variant", ""}), 2, "--variant ''");
+  expect_one_line_failure(run_demo("stencil_mask", {"--list-params", "--variant", ""}), 2,
+                          "--list-params --variant ''");
+  const std::string batch = scratch + "/empty-variant.batch";
+  std::ofstream(batch) << R"({"variant": ""})"
+                       << "\n";
+  expect_one_line_failure(run_demo("stencil_mask", {"--headless", "--batch", batch}), 2, "batch variant ''");
+}
+
+// --set keeps a value exactly: far 1e-4 beyond near is far > near, and a separation with ten
+// digits renders with all ten (--json reports the number the demo drew with).
+TEST(Messages, SetValuesAreKeptExactly) {
+  const ProcessResult close = run_demo(
+      "depth_buffer", {"--headless", "--size", "32x32", "--set", "near=100", "--set", "far=100.0001", "--json"});
+  ASSERT_EQ(close.exit_code, 0) << close.err;
+  EXPECT_EQ(nlohmann::json::parse(close.out)["params"]["far"].get<double>(), 100.0001);
+  const ProcessResult ten =
+      run_demo("zfighting", {"--headless", "--size", "32x32", "--set", "separation=0.1234567891", "--json"});
+  ASSERT_EQ(ten.exit_code, 0) << ten.err;
+  EXPECT_EQ(nlohmann::json::parse(ten.out)["params"]["separation"].get<double>(), 0.1234567891);
+  const ProcessResult listed = run_demo("zfighting", {"--list-params", "--set", "separation=0.1234567891"});
+  EXPECT_NE(listed.out.find("separation\t0.1234567891\t"), std::string::npos) << listed.out;
+}
+
+// A golden of another size than the frame says which --size (or batch "size") renders it.
+TEST(Messages, CompareAtAnotherSizeNamesTheGoldensSize) {
+  const std::string golden = golden_dir + "/stencil_mask/color_with_stencil.png";
+  const ProcessResult r = run_demo(
+      "stencil_mask", {"--headless", "--size", "128x128", "--variant", "color_with_stencil", "--compare", golden});
+  expect_one_line_failure(r, 1, "a 256x256 golden at 128x128");
+  EXPECT_NE(r.err.find("render it with --size 256x256"), std::string::npos) << r.err;
+  const std::string batch = scratch + "/compare-size.batch";
+  std::ofstream(batch)
+      << nlohmann::json({{"variant", "color_with_stencil"}, {"size", "64x64"}, {"compare", golden}}).dump() << "\n";
+  const ProcessResult b = run_demo("stencil_mask", {"--headless", "--batch", batch});
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_NE(b.err.find("render it with \"size\": \"256x256\""), std::string::npos) << b.err;
 }
 
 }  // namespace

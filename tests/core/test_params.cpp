@@ -51,6 +51,46 @@ TEST(Params, AcceptsBoundsAndNormalises) {
   EXPECT_EQ(p.text("func"), "less");
 }
 
+// A value is kept exactly as the number it reads as (shortest round-trip text), not rounded to 6
+// digits: 0.1234567891 stays itself and two values 1e-4 apart at 100 stay apart.
+TEST(Params, ValuesAreKeptExactly) {
+  const std::vector<ParamSpec> s = {ParamSpec::number("far", 10, 0, 1e5, "far plane"),
+                                    ParamSpec::number("separation", 1.0 / 3, 0, 2, "eye distance")};
+  ParamValues p(s);
+  EXPECT_EQ(p.num("separation"), 1.0 / 3) << "a default is exact too";
+  p.set("separation", "0.1234567891");
+  EXPECT_EQ(p.text("separation"), "0.1234567891");
+  EXPECT_EQ(p.num("separation"), 0.1234567891);
+  p.set("far", "100.0001");
+  EXPECT_EQ(p.num("far"), 100.0001);
+  EXPECT_GT(p.num("far"), 100.0);
+  p.set("far", "1e3");
+  EXPECT_EQ(p.text("far"), "1000");
+}
+
+// A mistyped name or choice suggests the nearest; text echoed in a message has no line break.
+TEST(Params, MessagesSuggestAndEscape) {
+  const auto s = specs();
+  ParamValues p(s);
+  const auto message = [&](const std::string& name, const std::string& value) {
+    try {
+      p.set(name, value);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("radus", "1").rfind("unknown parameter 'radus' (did you mean 'radius'?)", 0), 0u);
+  EXPECT_NE(message("func", "equl").find("(did you mean 'equal'?)"), std::string::npos);
+  EXPECT_EQ(message("func", "xyz").find("did you mean"), std::string::npos);
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, std::string>>{{"a\nb", "1"}, {"radius", "1\n2"}, {"func", "x\ny"}}) {
+    const std::string m = message(name, value);
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_NE(m.find("\\n"), std::string::npos) << m;
+  }
+}
+
 // What the demo's own code reads: a name it never declared or an accessor of the wrong kind is
 // its programming error (InternalError), while the same name given by the user is a usage error.
 TEST(Params, TheDemosMistakesAreInternalErrors) {
@@ -89,9 +129,9 @@ TEST(Params, TheDemosMistakesAreInternalErrors) {
 
 TEST(Params, ListingFormat) {
   const auto s = specs();
-  EXPECT_EQ(s[0].listing(), "radius\t0.5\t0.1\t1\tsize");
-  EXPECT_EQ(s[1].listing(), "ref\t1\t0\t255\treference");
-  EXPECT_EQ(s[2].listing(), "func\tless\tless|equal\t\tcomparison");
+  EXPECT_EQ(s[0].listing(s[0].default_value), "radius\t0.5\t0.1\t1\tsize");
+  EXPECT_EQ(s[1].listing("7"), "ref\t7\t0\t255\treference");
+  EXPECT_EQ(s[2].listing("less"), "func\tless\tless|equal\t\tcomparison");
 }
 
 }  // namespace
