@@ -103,9 +103,27 @@ class LightSources final : public cglab::LitDemo {
       scene_.draw_sphere(sphere, {(i - 1) * 0.6 * scene_.aspect(), -0.5, cglab::kSphereZ}, 0.25);
     }
     scene_.shading.end();
-    if (type == "point" || type == "spot") cglab::draw_light_marker(glm::dvec3(xyz));
+    if (type == "point" || type == "spot") {
+      cglab::draw_light_marker(glm::dvec3(xyz));
+      scene_.label("light", xyz.x, xyz.y - 0.06, kLabelBox);
+    }
+    scene_.label(title(p), 0, 0.98, kLabelBox);
     scene_.end();
   }
+
+  // Which light the picture shows, and what GL_POSITION's w (and a spot's cutoff and t) make of it;
+  // two short lines, so that they fit a 256-pixel frame.
+  static std::string title(const cglab::ParamValues& p) {
+    const std::string& type = p.text("type");
+    if (type == "headlight") return "headlight at the eye\nl = a (local viewer)";
+    if (type == "point") return "point light\nGL_POSITION (x, y, z, 1)";
+    if (type == "directional") return "directional light\nGL_POSITION (x, y, z, 0)";
+    return "spotlight, cutoff " + p.text("spot_cutoff") + "°, t = " + p.text("spot_exponent") +
+           "\naxis to the middle sphere";
+  }
+
+ private:
+  static constexpr float kLabelBox = 0.7f;  // the labels' box on the lit wall
 };
 
 }  // namespace

@@ -54,6 +54,11 @@ class PhongVsBlinn final : public cglab::LitDemo {
 
     const GLfloat direction[4] = {GLfloat(p.num("light_x")), GLfloat(p.num("light_y")), 1, 0};
     glLightfv(GL_LIGHT0, GL_POSITION, direction);
+    // I_in of the specular term below 1, so that no highlight clips to white: a pixel is at most the
+    // scene's ambient 0.2 k_d + k_d + this, 0.07 + 0.35 + 0.55 = 0.97 at the default k_d, whatever
+    // the light's direction (saturated_pixels is 0 in every variant; GL's default would be 1).
+    const GLfloat light_specular[4] = {0.55f, 0.55f, 0.55f, 1};
+    glLightfv(GL_LIGHT0, GL_SPECULAR, light_specular);
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHTING);
     const GLfloat kd = GLfloat(p.num("diffuse"));

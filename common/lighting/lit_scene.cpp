@@ -136,11 +136,12 @@ void LitScene::remember(const glm::dvec3& centre, double radius, double open_deg
   spheres_.push_back(probe);
 }
 
-void LitScene::label(std::string_view utf8, double x, double y) const {
+void LitScene::label(std::string_view utf8, double x, double y, float box_alpha) const {
   const int pixels = std::max(10, std::min(width_, height_) / 20);
   const int px = int(std::lround((x - view_.left) / (view_.right - view_.left) * width_));
   int baseline = int(std::lround((y - view_.bottom) / (view_.top - view_.bottom) * height_)) - text::ascent(pixels);
-  const text::Style style{.pixels = pixels, .r = 0.85f, .g = 0.85f, .b = 0.85f, .align = text::Align::centre};
+  const text::Style style{
+      .pixels = pixels, .r = 0.85f, .g = 0.85f, .b = 0.85f, .align = text::Align::centre, .box_alpha = box_alpha};
   for (size_t start = 0; start <= utf8.size();) {
     const size_t end = std::min(utf8.find('\n', start), utf8.size());
     text::draw(utf8.substr(start, end - start), px, baseline, style);

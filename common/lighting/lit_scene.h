@@ -79,8 +79,9 @@ class LitScene {
 
   // A label in the picture (toolkit/text.h, whole pixels), centred on view x, the top of its
   // first line at view y; lines split at '\n'. The em size is 1/20 of the frame's shorter side (at least
-  // 10 pixels). Place labels where no sphere is: the metrics read the pixels.
-  void label(std::string_view utf8, double x, double y) const;
+  // 10 pixels). Place labels where no sphere is: the metrics read the pixels. `box_alpha` > 0
+  // puts a black box of that opacity behind the text (readable on a lit wall).
+  void label(std::string_view utf8, double x, double y, float box_alpha = 0) const;
 
   // Of the spheres drawn (inner 90%): reference_max_error_lsb, reference_rms_error_lsb and
   // reference_pixels (probe.h), and saturated_pixels, those with a channel at 255 (clipped to

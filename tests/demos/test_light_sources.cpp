@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/lit_demo_test.h"
+#include "toolkit/text.h"
 #undef CGLAB_DEMO
 #define CGLAB_DEMO(DemoClass) using LightSourcesDemo = DemoClass;
 #include "light_sources.cpp"
@@ -15,6 +16,9 @@ using cglab::testing::DemoHarness;
 using cglab::testing::lit_scene;
 constexpr int kSize = 256;
 constexpr double kPixel = 2.0 / kSize;  // the view is 2 high
+// The labels (two title lines at the top, "light" under the marker) cover the wall there.
+constexpr double kTitleBottom = 0.65;
+bool under_marker_label(double dx, double dy) { return std::abs(dx) < 0.3 && dy < -0.04 && dy > -0.25; }
 
 // The centre of a sphere's brightest plateau: the mean view point of the pixels within 90% of its
 // radius whose channel sum is within 3 of the largest (where the highlight clips, a plateau).
@@ -54,7 +58,7 @@ std::pair<int, int> wall_range(const char* variant) {
   const cglab::Image frame = h.draw();
   std::pair<int, int> range{255, 0};
   cglab::testing::for_each_pixel(frame, lit_scene(h).view(), [&](double, double y, const std::uint8_t* p) {
-    if (y > -0.2 && y < 0.9) range = {std::min<int>(range.first, p[0]), std::max<int>(range.second, p[0])};
+    if (y > -0.2 && y < kTitleBottom) range = {std::min<int>(range.first, p[0]), std::max<int>(range.second, p[0])};
   });
   return range;
 }
@@ -85,12 +89,14 @@ double wall_angle_degrees(const Spot& spot, double x, double y) {
   return glm::degrees(std::acos(std::clamp(glm::dot(ray, spot.axis), -1.0, 1.0)));
 }
 
-// Whether the wall shows at (x, y): no sphere in front (with a pixel's margin), nor the light's marker.
+// Whether the wall shows at (x, y): no sphere in front (with a pixel's margin), nor the light's
+// marker, its label or the title.
 bool wall_visible(const DemoHarness& h, const Spot& spot, double x, double y) {
   for (const cglab::SphereProbe& sphere : lit_scene(h).spheres()) {
     if (cglab::testing::on_sphere(sphere, x, y, 1 + 2 * kPixel / sphere.radius)) return false;
   }
-  return std::hypot(x - spot.position.x, y - spot.position.y) > 0.04 + 2 * kPixel;
+  return std::hypot(x - spot.position.x, y - spot.position.y) > 0.04 + 2 * kPixel && y < kTitleBottom &&
+         !under_marker_label(x - spot.position.x, y - spot.position.y);
 }
 
 TEST(LightSources, TheSpotIsAimedAtTheMiddleSphere) {
@@ -178,6 +184,33 @@ TEST(LightSources, TheVariantTextsNumbersAreTheParameters) {
   DemoHarness ragged(std::make_unique<LightSourcesDemo>(), "spot_gouraud", {}, 32, 32);
   const std::string slices = ragged.params().text("slices");
   EXPECT_TRUE(contains(variant_text(ragged, "spot_gouraud"), slices + " x " + slices + " quads"));
+}
+
+// Every variant names its light at the top of the picture, each line within the frame: text
+// pixels (over 180 in every channel, which the lit wall never reaches: its k_d 0.6..0.65 under
+// the light stays below 0.7 * 255) in the top band; the point and spot pictures also label the marker.
+TEST(LightSources, EveryVariantNamesItsLight) {
+  for (const char* variant : {"headlight", "point", "directional", "spot", "spot_focused", "spot_gouraud"}) {
+    DemoHarness h(std::make_unique<LightSourcesDemo>(), variant, {}, kSize, kSize);
+    const cglab::Image frame = h.draw();
+    int top = 0, near_marker = 0;
+    const double light_x = h.params().num("light_x"), light_y = h.params().num("light_y");
+    cglab::testing::for_each_pixel(frame, lit_scene(h).view(), [&](double x, double y, const std::uint8_t* p) {
+      const bool text = p[0] > 180 && p[1] > 180 && p[2] > 180;
+      top += y > kTitleBottom && text;
+      near_marker += under_marker_label(x - light_x, y - light_y) && text;
+    });
+    EXPECT_GT(top, 100) << variant;
+    if (h.params().text("type") == "point" || h.params().text("type") == "spot") {
+      EXPECT_GT(near_marker, 10) << variant;
+    }
+    std::string title = LightSourcesDemo::title(h.params());
+    for (size_t start = 0; start <= title.size();) {
+      const size_t end = std::min(title.find('\n', start), title.size());
+      EXPECT_LT(cglab::text::width(title.substr(start, end - start), kSize / 20), kSize) << variant;
+      start = end + 1;
+    }
+  }
 }
 
 }  // namespace

@@ -59,6 +59,15 @@ TEST(PhongVsBlinn, TheSameSIsWiderAndFourSIsAlmostPhong) {
   EXPECT_LT(h.metric("higher_exponent_vs_phong_rms_lsb"), 2);
 }
 
+// Nothing the lesson compares clips: no sphere pixel of any variant has a channel at 255.
+TEST(PhongVsBlinn, NoHighlightClipsToWhite) {
+  for (const char* variant : {"three_spheres", "oblique_light", "sharp_highlight"}) {
+    DemoHarness h(std::make_unique<PhongVsBlinnDemo>(), variant, {}, kSize, kSize);
+    h.draw();
+    EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant;
+  }
+}
+
 // The numbers README.md gives, from the metrics' fit for each variant's light.
 TEST(PhongVsBlinn, TheBestFactorsAreTheREADMEs) {
   DemoHarness near(std::make_unique<PhongVsBlinnDemo>(), "three_spheres", {}, kSize, kSize);
