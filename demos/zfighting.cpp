@@ -176,7 +176,8 @@ class ZFighting final : public cglab::Demo {
   }
 
   // The scene: which share of the visible overlap shows red, the prediction at this frame size, up to
-  // which eye distance the separation spans one step and where the nearest red row is.
+  // which eye distance the separation spans one step and where the nearest red row is (left out
+  // where no pixel is red: --json has numbers only).
   cglab::Metrics metrics(const cglab::Frame& f) override {
     const PlanePair s = PlanePair::from(f.params);
     const int bits = f.framebuffer.depth_bits;
@@ -185,8 +186,8 @@ class ZFighting final : public cglab::Demo {
     const zf::Overlap o = zf::look_at(cglab::read_frame(f.width, f.height), s);
     m.insert(m.end(), {{"fighting_fraction", o.fighting_fraction()},
                        {"visible_fraction", o.visible_fraction()},
-                       {"resolved_up_to_eye_distance", s.resolved_up_to(bits)},
-                       {"nearest_red_eye_distance", o.nearest_red_depth}});
+                       {"resolved_up_to_eye_distance", s.resolved_up_to(bits)}});
+    if (!std::isnan(o.nearest_red_depth)) m.emplace_back("nearest_red_eye_distance", o.nearest_red_depth);
     return m;
   }
 
