@@ -3,7 +3,7 @@
 # otherwise it prints the one apt-get line to run and fails. Quiet when nothing is missing.
 set -eu
 packages="build-essential cmake pkg-config python3-glad libosmesa6-dev libegl-dev libegl-mesa0
-libgl1-mesa-dri libgl-dev libopengl-dev libglfw3-dev libimgui-dev libglm-dev libpng-dev libopenimageio-dev libcli11-dev
+libgl1-mesa-dri libgl-dev libopengl-dev libglfw3-dev libx11-dev libimgui-dev libglm-dev libpng-dev libopenimageio-dev libcli11-dev
 nlohmann-json3-dev libgtest-dev xvfb xauth clang-format
 libfreetype-dev fonts-dejavu-core gnuplot-nox libcmark-gfm-dev libcmark-gfm-extensions-dev chromium"
 missing=""

@@ -141,6 +141,15 @@ if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   add_test(NAME window.msaa_default_framebuffer COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
            $<TARGET_FILE:cli_tests> --gtest_filter=MsaaWindow.*)
   set_tests_properties(window.msaa_default_framebuffer PROPERTIES LABELS window TIMEOUT 600)
+  # The frame of the wider window (panel beside it) against --size and the headless picture; the
+  # whole window as the X server shows it (Xlib).
+  find_package(X11 REQUIRED)
+  add_executable(window_tests window/test_window.cpp)
+  target_link_libraries(window_tests PRIVATE cglab_process cglab_core X11::X11 GTest::gtest_main)
+  target_compile_definitions(window_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                             CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
+  add_test(NAME window.frame COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:window_tests>)
+  set_tests_properties(window.frame PROPERTIES LABELS window TIMEOUT 600)
 endif()
 
 # The code style of .clang-format, on every tracked C/C++ file.

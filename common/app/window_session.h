@@ -33,6 +33,7 @@ class DemoWindowSession final : public WindowSession {
   ParamValues& params() override { return selection_.params(); }
   void params_changed() override;
   int swap_interval() const override { return selection_.demo().swap_interval(selection_.params()); }
+  Metrics metrics() override { return runner_.metrics(); }
 
  private:
   // A window keeps the buffers it was created with; a change that needs other ones is refused.

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/framebuffer.h"
@@ -41,6 +42,8 @@ class WindowSession {
   virtual ParamValues& params() = 0;
   virtual void params_changed() = 0;  // after the panel edited params(); throws UsageError
   virtual int swap_interval() const = 0;
+  // The demo's --json metrics of the frame just drawn (read from GL before the panel is drawn).
+  virtual std::vector<std::pair<std::string, double>> metrics() = 0;
 };
 
 class WindowBackend : public Backend {

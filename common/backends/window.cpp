@@ -1,5 +1,9 @@
 // Window backend: a GLFW window with the framebuffer the scene needs, a Dear ImGui panel (OpenGL2
 // backend) to change the variant and parameters live, and keys. Built as lib/libcglab_window.so.
+// The window is wider than the frame: the frame is exactly the requested size at the bottom left
+// (where the demo's viewport, read-back and glWindowPos put it), the opaque panel beside it shows
+// the variant's text, the parameters and the demo's --json metrics, live, in DejaVu Sans (Greek
+// letters and maths symbols) at a size a projector shows. The title names the current variant.
 //   Esc quit · Right / N next variant · Left / P previous variant · H hide the panel
 //   S save a screenshot · Space pause the animation
 #define GLFW_INCLUDE_NONE
@@ -8,13 +12,20 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
+#include <stb_truetype.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "backends/backend.h"
 #include "core/errors.h"
+#include "core/font.h"
 
 namespace cglab {
 
@@ -57,55 +68,128 @@ void select_variant(WindowSession& session, int index, std::string& rejected) {
   }
 }
 
-// One widget per parameter. A change goes through ParamValues::set (range-checked) and the demo's
-// validate(); a combination the demo rejects is undone and its message shown.
-void draw_panel(WindowSession& session, std::string& rejected) {
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::Begin("cglab", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+constexpr float kFontPixels = 20;  // readable from the back of a lecture hall
+constexpr int kPanelWidth = 460;
+
+// What the panel shows besides the widgets.
+struct PanelState {
+  std::string rejected;  // the last edit the demo refused, or the limit an edit stopped at
+  std::vector<std::pair<std::string, double>> metrics;
+  std::string metrics_error;
+  std::string shown;         // the variant and parameters the metrics were measured for
+  double measured_at = -1;   // glfwGetTime() when they were
+  double measure_after = 0;  // not before then (their cost)
+};
+
+// A number as ParamValues::set reads it, with the digits a float slider has.
+std::string number_text(double value, bool integer) {
+  char text[32];
+  std::snprintf(text, sizeof text, integer ? "%.0f" : "%.9g", value);
+  return text;
+}
+
+// Sets a parameter from the panel. Where the demo rejects the value (a limit that depends on other
+// parameters, e.g. far > near, or the range), a number stops at the last value towards the asked
+// one that it accepts, found by bisection, instead of snapping back; the message names the limit.
+void apply(WindowSession& session, const ParamSpec& spec, const std::string& text, std::string& rejected) {
+  ParamValues& params = session.params();
+  std::string reason;
+  const auto accepts = [&](const std::string& value) {
+    try {
+      params.set(spec.name, value);
+      session.params_changed();
+      return true;
+    } catch (const UsageError& e) {
+      reason = e.what();
+      return false;
+    }
+  };
+  const std::string before = params.text(spec.name);
+  if (accepts(text)) {
+    rejected.clear();
+    return;
+  }
+  rejected = reason;
+  if (spec.is_choice) {
+    accepts(before);
+    return;
+  }
+  double good = std::stod(before), bad = std::stod(text);
+  for (int i = 0; i < 60; ++i) {
+    const double mid = spec.integer ? std::trunc((good + bad) / 2) : (good + bad) / 2;
+    if (mid == good || mid == bad || number_text(mid, spec.integer) == number_text(good, spec.integer)) break;
+    (accepts(number_text(mid, spec.integer)) ? good : bad) = mid;
+  }
+  if (!accepts(number_text(good, spec.integer))) accepts(before);
+  rejected = "stopped at " + params.text(spec.name) + ": " + rejected;
+}
+
+// Beside the frame: variant, its text, one widget per parameter, the metrics, the keys. A change
+// goes through ParamValues::set (range-checked) and the demo's validate().
+void draw_panel(WindowSession& session, PanelState& state, int frame_width, int height) {
+  ImGui::SetNextWindowPos(ImVec2(float(frame_width), 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), float(height)), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  ImGui::Begin("cglab", nullptr,
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
   const auto& variants = session.variants();
   const int current = session.variant();
+  ImGui::PushItemWidth(kPanelWidth * 0.55f);
   if (ImGui::BeginCombo("variant", variants[current].name.c_str())) {
     for (int i = 0; i < static_cast<int>(variants.size()); ++i) {
-      if (ImGui::Selectable(variants[i].name.c_str(), i == current)) select_variant(session, i, rejected);
+      if (ImGui::Selectable(variants[i].name.c_str(), i == current)) select_variant(session, i, state.rejected);
     }
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", variants[session.variant()].meaning.c_str());
+  ImGui::Separator();
   ParamValues& params = session.params();
-  auto apply = [&](const std::string& name, const std::string& text) {
-    const std::string before = params.text(name);
-    try {
-      params.set(name, text);
-      session.params_changed();
-      rejected.clear();
-    } catch (const UsageError& e) {
-      params.set(name, before);
-      rejected = e.what();
-    }
-  };
   for (const ParamSpec& spec : params.specs()) {
     if (spec.is_choice) {
       const int index = params.choice_index(spec.name);
       if (ImGui::BeginCombo(spec.name.c_str(), spec.choices[index].name.c_str())) {
         for (const Choice& c : spec.choices) {
-          if (ImGui::Selectable(c.name.c_str(), c.name == params.text(spec.name))) apply(spec.name, c.name);
+          if (ImGui::Selectable(c.name.c_str(), c.name == params.text(spec.name)))
+            apply(session, spec, c.name, state.rejected);
         }
         ImGui::EndCombo();
       }
     } else if (spec.integer) {
       int v = params.integer(spec.name);
-      if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max))) apply(spec.name, std::to_string(v));
+      if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max)))
+        apply(session, spec, number_text(v, true), state.rejected);
     } else {
+      // Ranges over many decades (near, far, distance) get a logarithmic scale.
+      const ImGuiSliderFlags scale = spec.min >= 0 && spec.max >= 1000 ? ImGuiSliderFlags_Logarithmic : 0;
       float v = float(params.num(spec.name));
-      if (ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.min), float(spec.max))) {
-        apply(spec.name, std::to_string(v));
-      }
+      if (ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.min), float(spec.max), "%.4g", scale))
+        apply(session, spec, number_text(v, false), state.rejected);
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
   }
-  if (!rejected.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", rejected.c_str());
-  ImGui::TextDisabled("Esc quit  N/P variant  H panel  S screenshot  Space pause");
+  ImGui::PopItemWidth();
+  if (!state.rejected.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.rejected.c_str());
+  if (!state.metrics.empty() || !state.metrics_error.empty()) {
+    ImGui::Separator();
+    ImGui::TextDisabled("measured (--json metrics)");
+    for (const auto& [name, value] : state.metrics) ImGui::Text("%s = %.6g", name.c_str(), value);
+    if (!state.metrics_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.metrics_error.c_str());
+  }
+  ImGui::Separator();
+  ImGui::TextDisabled("Esc quit  N/P variant  H panel\nS screenshot  Space pause");
   ImGui::End();
+}
+
+// The panel's column (right of the frame) in a neutral grey: the demo's clear covered it too.
+void clear_panel_column(int frame_width, int width, int height) {
+  glPushAttrib(GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(frame_width, 0, width - frame_width, height);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearColor(0.12f, 0.12f, 0.12f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPopAttrib();
 }
 
 class GlfwBackend final : public WindowBackend {
@@ -133,10 +217,15 @@ class GlfwBackend final : public WindowBackend {
     glfwWindowHint(GLFW_SAMPLES, request.needs.samples);
     glfwWindowHint(GLFW_DOUBLEBUFFER, request.needs.single_buffered ? GLFW_FALSE : GLFW_TRUE);
     glfwWindowHint(GLFW_STEREO, request.needs.stereo_if_offered ? GLFW_TRUE : GLFW_FALSE);
-    window_ = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
+    frame_width_ = request.width;
+    height_ = request.height;
+    width_ = request.width + kPanelWidth;
+    // The title is "cglab DEMO/VARIANT" (run_demo's ContextRequest); the variant part follows the panel.
+    title_prefix_ = request.title.substr(0, request.title.rfind('/') + 1);
+    window_ = glfwCreateWindow(width_, height_, request.title.c_str(), nullptr, nullptr);
     if (!window_ && request.needs.stereo_if_offered) {  // no quad-buffered visual: a mono window
       glfwWindowHint(GLFW_STEREO, GLFW_FALSE);
-      window_ = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
+      window_ = glfwCreateWindow(width_, height_, request.title.c_str(), nullptr, nullptr);
     }
     if (!window_) {
       glfwTerminate();
@@ -170,17 +259,19 @@ class GlfwBackend final : public WindowBackend {
       ImGui_ImplGlfw_InitForOpenGL(window_, true);
       ImGui_ImplOpenGL2_Init();
       imgui_ready_ = true;
+      load_font();  // the font texture is built at the first panel frame
     }
     bool panel = frames == 0;  // a counted run is a capture: the frame stays as the golden shows it
     bool paused = false;
     int swap_interval = -1;  // not set yet
+    PanelState state;
     double clock = glfwGetTime();
     for (int frame = 0; frames == 0 || frame < frames; ++frame) {
       glfwPollEvents();
       const bool closing = glfwWindowShouldClose(window_);
       if (keys_.variant_step != 0) {
         const int n = static_cast<int>(session.variants().size());
-        select_variant(session, (session.variant() + keys_.variant_step + n) % n, rejected_);
+        select_variant(session, (session.variant() + keys_.variant_step + n) % n, state.rejected);
       }
       if (keys_.toggle_panel) panel = !panel;
       if (keys_.toggle_pause) paused = !paused;
@@ -197,16 +288,20 @@ class GlfwBackend final : public WindowBackend {
         try {
           session.screenshot();
         } catch (const RuntimeError& e) {  // e.g. a folder without write permission: the demo goes on
-          rejected_ = e.what();
+          state.rejected = e.what();
         }
       }
       keys_ = Keys{};
       if (closing) break;
+      const std::string title = title_prefix_ + session.variants()[session.variant()].name;
+      if (title != title_) glfwSetWindowTitle(window_, (title_ = title).c_str());
+      if (panel) refresh_metrics(session, state, paused);
+      clear_panel_column(frame_width_, width_, height_);
       if (panel) {
         ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        draw_panel(session, rejected_);
+        draw_panel(session, state, frame_width_, height_);
         ImGui::Render();
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
         session.check_gl("after the window's panel");
@@ -223,8 +318,61 @@ class GlfwBackend final : public WindowBackend {
   GLFWwindow* window_ = nullptr;
   bool single_buffered_ = false;
   Keys keys_;
-  std::string rejected_;  // the last panel edit the demo refused
   bool imgui_ready_ = false;
+  int frame_width_ = 0, width_ = 0, height_ = 0;  // the frame is frame_width_ x height_ at the left
+  std::string title_prefix_, title_;
+
+  // The metrics of the frame on screen, read before the panel is drawn: again when the variant or
+  // a parameter changed, and twice a second while it animates; but never more than a tenth of the
+  // time, as some metrics compare the frame with an exact CPU render (shading, ssaa).
+  static void refresh_metrics(WindowSession& session, PanelState& state, bool paused) {
+    std::string shown = std::to_string(session.variant());
+    for (const auto& [name, value] : session.params().all()) shown += " " + name + "=" + value;
+    const double now = glfwGetTime();
+    const bool stale = shown != state.shown || (!paused && now - state.measured_at > 0.5);
+    if (!stale || now < state.measure_after) return;
+    try {
+      state.metrics = session.metrics();
+      state.metrics_error.clear();
+    } catch (const std::exception& e) {
+      state.metrics.clear();
+      state.metrics_error = e.what();
+    }
+    const double done = glfwGetTime();
+    state.shown = shown;
+    state.measured_at = done;
+    state.measure_after = done + 9 * (done - now);
+  }
+
+  // DejaVu Sans with Latin-1, spacing modifiers (ˢ), Greek, phonetic extensions (ᵀ), punctuation,
+  // super- and subscripts, arrows and maths symbols: every character the variant texts use.
+  // Checked with stb_truetype first (Debian's libstb, which ImGui builds its atlas with): ImGui
+  // asserts on a file that is no font.
+  void load_font() {
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x02B0, 0x02FF, 0x0370, 0x03FF, 0x1D00,
+                                     0x1DBF, 0x2000, 0x209F, 0x2190, 0x22FF, 0};
+    const std::string path = font_path();
+    const auto fail = [&] {
+      return RuntimeError("window backend: cannot load the font " + path +
+                          " (install fonts-dejavu-core, or set CGLAB_FONT to a TrueType file)");
+    };
+    if (!std::filesystem::is_regular_file(path)) throw fail();
+    std::ifstream in(path, std::ios::binary);
+    font_data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const auto* data = reinterpret_cast<const unsigned char*>(font_data_.data());
+    stbtt_fontinfo info;
+    const int offset = font_data_.size() < 12 ? -1 : stbtt_GetFontOffsetForIndex(data, 0);
+    if (offset < 0 || !stbtt_InitFont(&info, data, offset)) throw fail();
+    ImFontConfig config;
+    config.FontDataOwnedByAtlas = false;  // font_data_ keeps it
+    ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
+    if (!atlas.AddFontFromMemoryTTF(font_data_.data(), int(font_data_.size()), kFontPixels, &config, ranges) ||
+        !atlas.Build()) {
+      throw fail();
+    }
+    ImGui::GetStyle().ScaleAllSizes(kFontPixels / 13);  // ImGui's paddings are made for its 13-pixel font
+  }
+  std::vector<char> font_data_;  // the TrueType file, for ImGui's atlas
 };
 
 }  // namespace

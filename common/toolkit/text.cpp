@@ -14,13 +14,12 @@
 
 #include "backends/gl.h"
 #include "core/errors.h"
+#include "core/font.h"
 #include "toolkit/saved_state.h"
 
 namespace cglab::text {
 
 namespace {
-
-constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 struct Glyph {
   int left = 0, top = 0;  // bitmap origin relative to the pen on the baseline (top: upwards)
@@ -33,8 +32,7 @@ struct Glyph {
 class Font {
  public:
   Font() {
-    const char* env = std::getenv("CGLAB_FONT");
-    path_ = env && *env ? env : kDefaultFont;
+    path_ = font_path();
     if (FT_Init_FreeType(&library_) != 0) throw RuntimeError("text: FreeType could not start");
     if (FT_New_Face(library_, path_.c_str(), 0, &face_) != 0) {
       FT_Done_FreeType(library_);
