@@ -15,8 +15,6 @@
 #include <stb_truetype.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +24,7 @@
 #include "backends/backend.h"
 #include "core/errors.h"
 #include "core/font.h"
+#include "core/param_limits.h"
 
 namespace cglab {
 
@@ -81,51 +80,29 @@ struct PanelState {
   double measure_after = 0;  // not before then (their cost)
 };
 
-// A number as ParamValues::set reads it, with the digits a float slider has.
-std::string number_text(double value, bool integer) {
-  char text[32];
-  std::snprintf(text, sizeof text, integer ? "%.0f" : "%.9g", value);
-  return text;
+// A change goes through ParamValues::set (range-checked) and the demo's validate(); a slider that
+// runs into a limit stops there (core/param_limits.h), the message says which.
+template <typename Value>
+void apply(WindowSession& session, const ParamSpec& spec, const Value& value, std::string& rejected) {
+  rejected = set_towards(session.params(), spec.name, value, [&] { session.params_changed(); });
 }
 
-// Sets a parameter from the panel. Where the demo rejects the value (a limit that depends on other
-// parameters, e.g. far > near, or the range), a number stops at the last value towards the asked
-// one that it accepts, found by bisection, instead of snapping back; the message names the limit.
-void apply(WindowSession& session, const ParamSpec& spec, const std::string& text, std::string& rejected) {
-  ParamValues& params = session.params();
-  std::string reason;
-  const auto accepts = [&](const std::string& value) {
-    try {
-      params.set(spec.name, value);
-      session.params_changed();
-      return true;
-    } catch (const UsageError& e) {
-      reason = e.what();
-      return false;
-    }
-  };
-  const std::string before = params.text(spec.name);
-  if (accepts(text)) {
-    rejected.clear();
-    return;
-  }
-  rejected = reason;
-  if (spec.is_choice) {
-    accepts(before);
-    return;
-  }
-  double good = std::stod(before), bad = std::stod(text);
-  for (int i = 0; i < 60; ++i) {
-    const double mid = spec.integer ? std::trunc((good + bad) / 2) : (good + bad) / 2;
-    if (mid == good || mid == bad || number_text(mid, spec.integer) == number_text(good, spec.integer)) break;
-    (accepts(number_text(mid, spec.integer)) ? good : bad) = mid;
-  }
-  if (!accepts(number_text(good, spec.integer))) accepts(before);
-  rejected = "stopped at " + params.text(spec.name) + ": " + rejected;
+// The key numbers right under the variant's text, in view without scrolling: at most a third of
+// the panel, with its own scroll bar where a demo has more (shading's grid).
+void draw_metrics(const PanelState& state, int height) {
+  if (state.metrics.empty() && state.metrics_error.empty()) return;
+  ImGui::Separator();
+  ImGui::TextDisabled("measured (--json metrics)");
+  const float lines = float(state.metrics.size() + (state.metrics_error.empty() ? 0 : 1));
+  const float needed = lines * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
+  ImGui::BeginChild("metrics", ImVec2(0, std::min(needed, height / 3.0f)));
+  for (const auto& [name, value] : state.metrics) ImGui::Text("%s = %.6g", name.c_str(), value);
+  if (!state.metrics_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.metrics_error.c_str());
+  ImGui::EndChild();
 }
 
-// Beside the frame: variant, its text, one widget per parameter, the metrics, the keys. A change
-// goes through ParamValues::set (range-checked) and the demo's validate().
+// Beside the frame: variant, its text, what the last edit ran into, the metrics, one widget per
+// parameter, the keys.
 void draw_panel(WindowSession& session, PanelState& state, int frame_width, int height) {
   ImGui::SetNextWindowPos(ImVec2(float(frame_width), 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), float(height)), ImGuiCond_Always);
@@ -143,6 +120,12 @@ void draw_panel(WindowSession& session, PanelState& state, int frame_width, int 
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", variants[session.variant()].meaning.c_str());
+  if (!state.rejected.empty()) {  // in view, above the widgets, which may scroll
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.45f, 1));
+    ImGui::TextWrapped("%s", state.rejected.c_str());
+    ImGui::PopStyleColor();
+  }
+  draw_metrics(state, height);
   ImGui::Separator();
   ParamValues& params = session.params();
   for (const ParamSpec& spec : params.specs()) {
@@ -158,24 +141,17 @@ void draw_panel(WindowSession& session, PanelState& state, int frame_width, int 
     } else if (spec.integer) {
       int v = params.integer(spec.name);
       if (ImGui::SliderInt(spec.name.c_str(), &v, int(spec.min), int(spec.max)))
-        apply(session, spec, number_text(v, true), state.rejected);
+        apply(session, spec, double(v), state.rejected);
     } else {
       // Ranges over many decades (near, far, distance) get a logarithmic scale.
       const ImGuiSliderFlags scale = spec.min >= 0 && spec.max >= 1000 ? ImGuiSliderFlags_Logarithmic : 0;
       float v = float(params.num(spec.name));
       if (ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.min), float(spec.max), "%.4g", scale))
-        apply(session, spec, number_text(v, false), state.rejected);
+        apply(session, spec, double(v), state.rejected);
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
   }
   ImGui::PopItemWidth();
-  if (!state.rejected.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.rejected.c_str());
-  if (!state.metrics.empty() || !state.metrics_error.empty()) {
-    ImGui::Separator();
-    ImGui::TextDisabled("measured (--json metrics)");
-    for (const auto& [name, value] : state.metrics) ImGui::Text("%s = %.6g", name.c_str(), value);
-    if (!state.metrics_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.metrics_error.c_str());
-  }
   ImGui::Separator();
   ImGui::TextDisabled("Esc quit  N/P variant  H panel\nS screenshot  Space pause");
   ImGui::End();
