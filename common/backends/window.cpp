@@ -94,7 +94,7 @@ void draw_metrics(const PanelState& state, int height) {
   ImGui::Separator();
   ImGui::TextDisabled("measured (--json metrics)");
   const float lines = float(state.metrics.size() + (state.metrics_error.empty() ? 0 : 1));
-  const float needed = lines * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
+  const float needed = lines * ImGui::GetTextLineHeightWithSpacing();  // a child without border has no padding
   ImGui::BeginChild("metrics", ImVec2(0, std::min(needed, height / 3.0f)));
   for (const auto& [name, value] : state.metrics) ImGui::Text("%s = %.6g", name.c_str(), value);
   if (!state.metrics_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", state.metrics_error.c_str());
