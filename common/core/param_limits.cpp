@@ -11,11 +11,28 @@ namespace cglab {
 
 namespace {
 
-// Every digit of `value`: ParamValues::set rounds it to the form it keeps.
+// Every digit of `value` (ParamValues keeps a number exactly).
 std::string number_text(double value) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
+}
+
+// The value to stop at, for a person to read: `good` (accepted, next to the limit towards `bad`,
+// reached from `before`) with six significant digits, rounded to nearest or else one step in the sixth
+// digit back towards `before`, whichever is accepted and nearer to the limit than `before`; every
+// digit of `good` where neither is.
+std::string shortest_accepted(double before, double good, double bad,
+                              const std::function<bool(const std::string&)>& accepts) {
+  if (good == 0 || !std::isfinite(good)) return number_text(good);
+  const double unit = std::pow(10.0, std::floor(std::log10(std::fabs(good))) - 5);
+  const double back = bad > good ? std::floor(good / unit) * unit : std::ceil(good / unit) * unit;
+  for (const double candidate : {good, back}) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.6g", candidate);
+    if (std::fabs(std::strtod(text, nullptr) - good) < std::fabs(good - before) && accepts(text)) return text;
+  }
+  return number_text(good);
 }
 
 }  // namespace
@@ -43,15 +60,16 @@ std::string set_towards(ParamValues& params, const std::string& name, const std:
     accepts(before);
     return refused;
   }
-  double good = std::strtod(before.c_str(), nullptr);
-  // Bisection on the value asked; set() stores each try rounded, so good converges to
-  // the last value whose stored form the demo accepts; 64 halvings are more than six digits need.
+  const double start = std::strtod(before.c_str(), nullptr);
+  double good = start;
+  // Bisection on the value asked: good converges to the limit from the accepted side; 64 halvings
+  // end far closer to it than the six digits shown.
   for (int step = 0; step < 64; ++step) {
     const double mid = spec.integer ? std::trunc((good + bad) / 2) : good + (bad - good) / 2;
     if (mid == good || mid == bad) break;
     (accepts(number_text(mid)) ? good : bad) = mid;
   }
-  if (!accepts(number_text(good))) accepts(before);
+  if (!accepts(spec.integer ? number_text(good) : shortest_accepted(start, good, bad, accepts))) accepts(before);
   if (params.text(name) == before) return refused;
   return "stopped at " + params.text(name) + ": " + refused;
 }

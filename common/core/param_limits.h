@@ -11,8 +11,8 @@ namespace cglab {
 
 // Sets `name` to `text` if ParamValues::set and then `check` (the demo's validate(); throws
 // UsageError) accept it, and returns "". Otherwise a number goes to the accepted value nearest to
-// `text` on the way from its current value (bisection down to the six significant digits ParamValues
-// keeps, whole numbers for an integral one), a choice keeps its value, and the return is why: "stopped at VALUE:
+// `text` on the way from its current value (bisection to the limit, shown with six significant digits,
+// whole numbers for an integral one), a choice keeps its value, and the return is why: "stopped at VALUE:
 // REASON" or the reason alone where it kept its value. `params` always ends valid for `check`.
 std::string set_towards(ParamValues& params, const std::string& name, const std::string& text,
                         const std::function<void()>& check);

@@ -32,13 +32,19 @@ TEST(ParamLimits, NumberStopsJustBeforeALimitOnAnotherParameter) {
   const auto s = specs();
   ParamValues p(s);
   const std::string why = set_towards(p, "far", "0.5", [&] { check(p); });
-  EXPECT_EQ(p.text("far"), "1.00001");  // the nearest value with the six digits ParamValues keeps
+  EXPECT_EQ(p.text("far"), "1.00001");  // the accepted value nearest to the limit, with six significant digits
   EXPECT_EQ(why, "stopped at " + p.text("far") + ": far must be greater than near");
   EXPECT_NO_THROW(check(p));
   // From the other side: near dragged up to far = 10.
   set_towards(p, "far", "10", [&] { check(p); });
   set_towards(p, "near", "500", [&] { check(p); });
   EXPECT_EQ(p.text("near"), "9.99999");
+  // Where six digits cannot stop before the limit, every digit does.
+  set_towards(p, "near", "1", [&] { check(p); });
+  set_towards(p, "far", "1.000001", [&] { check(p); });
+  set_towards(p, "near", "2", [&] { check(p); });
+  EXPECT_GT(p.num("near"), 1.0000009);
+  EXPECT_NO_THROW(check(p));
 }
 
 TEST(ParamLimits, IntegerStopsAtTheLastWholeNumberAccepted) {
@@ -54,7 +60,7 @@ TEST(ParamLimits, RangeIsALimitToo) {
   ParamValues p(s);
   const std::string why = set_towards(p, "factor", "9", [&] { check(p); });
   EXPECT_EQ(p.text("factor"), "8");
-  EXPECT_EQ(why, "stopped at 8: parameter factor: 9 is outside [1, 8]");
+  EXPECT_EQ(why, "stopped at 8: parameter factor: '9' is outside [1, 8]");
 }
 
 TEST(ParamLimits, RefusedChoiceAndNonsenseKeepTheValue) {
