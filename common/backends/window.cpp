@@ -16,9 +16,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "backends/backend.h"
@@ -327,28 +324,21 @@ class GlfwBackend final : public WindowBackend {
   void load_font() {
     static const ImWchar ranges[] = {0x0020, 0x00FF, 0x02B0, 0x02FF, 0x0370, 0x03FF, 0x1D00,
                                      0x1DBF, 0x2000, 0x209F, 0x2190, 0x22FF, 0};
-    const std::string path = font_path();
-    const auto fail = [&] {
-      return RuntimeError("window backend: cannot load the font " + path +
-                          " (install fonts-dejavu-core, or set CGLAB_FONT to a TrueType file)");
-    };
-    if (!std::filesystem::is_regular_file(path)) throw fail();
-    std::ifstream in(path, std::ios::binary);
-    font_data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    font_data_ = read_font_file("window backend");
     const auto* data = reinterpret_cast<const unsigned char*>(font_data_.data());
     stbtt_fontinfo info;
     const int offset = font_data_.size() < 12 ? -1 : stbtt_GetFontOffsetForIndex(data, 0);
-    if (offset < 0 || !stbtt_InitFont(&info, data, offset)) throw fail();
+    if (offset < 0 || !stbtt_InitFont(&info, data, offset)) throw font_error("window backend");
     ImFontConfig config;
     config.FontDataOwnedByAtlas = false;  // font_data_ keeps it
     ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
     if (!atlas.AddFontFromMemoryTTF(font_data_.data(), int(font_data_.size()), kFontPixels, &config, ranges) ||
         !atlas.Build()) {
-      throw fail();
+      throw font_error("window backend");
     }
     ImGui::GetStyle().ScaleAllSizes(kFontPixels / 13);  // ImGui's paddings are made for its 13-pixel font
   }
-  std::vector<char> font_data_;  // the TrueType file, for ImGui's atlas
+  std::string font_data_;  // the TrueType file, for ImGui's atlas
 };
 
 }  // namespace

@@ -33,10 +33,12 @@ class Font {
  public:
   Font() {
     path_ = font_path();
+    file_ = read_font_file("text");
     if (FT_Init_FreeType(&library_) != 0) throw RuntimeError("text: FreeType could not start");
-    if (FT_New_Face(library_, path_.c_str(), 0, &face_) != 0) {
+    if (FT_New_Memory_Face(library_, reinterpret_cast<const FT_Byte*>(file_.data()), FT_Long(file_.size()), 0,
+                           &face_) != 0) {
       FT_Done_FreeType(library_);
-      throw RuntimeError("text: cannot load the font " + path_ + " (install fonts-dejavu-core, or set CGLAB_FONT)");
+      throw font_error("text");
     }
   }
   ~Font() {
@@ -84,6 +86,7 @@ class Font {
   }
 
   std::string path_;
+  std::string file_;  // the font's bytes: FreeType reads the face from them as long as it lives
   FT_Library library_ = nullptr;
   FT_Face face_ = nullptr;
   int pixels_ = 0;

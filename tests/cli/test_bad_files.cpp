@@ -105,6 +105,18 @@ TEST(BadInputFiles, FifosAndDevicesAreRefusedWithoutWaiting) {
   }
 }
 
+// The font of the pictures' text (light_sources labels its light) as a FIFO and as a device.
+TEST(BadInputFiles, AFontThatIsNoRegularFileIsRefusedWithoutWaiting) {
+  const std::string fifo = fresh_folder("font-fifo") + "/font.ttf";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& font : {fifo, std::string("/dev/zero")}) {
+    const ProcessResult r =
+        run_process({bin_dir + "/light_sources", "--headless", "--size", "64x64"}, {"CGLAB_FONT=" + font});
+    expect_one_line_failure(r, 1, "CGLAB_FONT=" + font);
+    EXPECT_NE(r.err.find("text: cannot read " + font + ": not a regular file"), std::string::npos) << r.err;
+  }
+}
+
 TEST(BadInputFiles, APngDeclaringAHugeSizeIsRefusedAfterItsHeader) {
   const std::string folder = fresh_folder("huge-png");
   for (const uint32_t side : {20000u, 100000u}) {

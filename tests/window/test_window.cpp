@@ -62,13 +62,22 @@ TEST(Window, FrameIsExactlySizeAndTheHeadlessPicture) {
   }
 }
 
-// The panel's font is no TrueType file, a folder or missing: one line, exit 1, never ImGui's assert.
+// The panel's font is no TrueType file, a folder, missing or /dev/zero: one line, exit 1, never
+// ImGui's assert or a read that does not end.
 TEST(Window, BadFontIsOneLineAndExit1) {
-  for (const std::string font : {"/etc/passwd", "/", "/nonexistent.ttf"}) {
-    const ProcessResult r = run_process({kDemo, "--backend", "window", "--frames", "1"}, {"CGLAB_FONT=" + font});
+  const std::string advice = " (install fonts-dejavu-core, or set CGLAB_FONT to a TrueType file)\n";
+  const auto run = [](const std::string& font) {
+    return run_process({kDemo, "--backend", "window", "--frames", "1"}, {"CGLAB_FONT=" + font});
+  };
+  const ProcessResult no_font = run("/etc/passwd");
+  EXPECT_EQ(no_font.exit_code, 1) << no_font.err;
+  EXPECT_EQ(no_font.err, "stencil_mask: error: window backend: cannot load the font /etc/passwd" + advice);
+  for (const std::string font : {"/", "/nonexistent.ttf", "/dev/zero"}) {
+    const ProcessResult r = run(font);
     EXPECT_EQ(r.exit_code, 1) << font << ": " << r.err;
-    EXPECT_EQ(r.err, "stencil_mask: error: window backend: cannot load the font " + font +
-                         " (install fonts-dejavu-core, or set CGLAB_FONT to a TrueType file)\n");
+    EXPECT_EQ(r.err.rfind("stencil_mask: error: window backend: cannot read " + font + ": ", 0), 0u) << r.err;
+    EXPECT_TRUE(r.err.ends_with(advice)) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 }
 
