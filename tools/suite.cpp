@@ -135,7 +135,8 @@ Batch render_batch(const Paths& paths, const std::string& demo, const std::strin
                         j.at("context").get<int>(),
                         j.value("section", ""),
                         j.value("summary", ""),
-                        j.value("variant_meaning", "")};
+                        j.value("variant_meaning", ""),
+                        {}};
         const nlohmann::json metrics = j.value("metrics", nlohmann::json::object());
         for (const auto& [name, value] : metrics.items())
           if (value.is_number()) render.metrics[name] = value.get<double>();

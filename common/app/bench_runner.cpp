@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <ostream>
 
 #include "app/clock.h"
@@ -23,6 +25,15 @@ bool plain_name(const std::string& name) {
 
 bool plain_column_name(const std::string& name) {
   return plain_name(name) && std::find(kFixedColumns.begin(), kFixedColumns.end(), name) == kFixedColumns.end();
+}
+
+// A measured number: a count (bytes, samples, pixels) in full, anything else with the six
+// significant digits a plot needs.
+std::string csv_number(double value) {
+  char text[32];
+  const bool count = value == std::trunc(value) && std::fabs(value) < 0x1p53;
+  std::snprintf(text, sizeof text, count ? "%.0f" : "%.6g", value);
+  return text;
 }
 
 // One value per cell: a name or a number (no separators, spaces or packed key=value pairs).
@@ -119,9 +130,9 @@ void BenchCsv::row(const std::string& knob, const std::string& value, double ms_
   } else if (names != *extra_names_) {
     throw InternalError("bench row " + knob + "=" + value + " has other extra columns than the sweep's first row");
   }
-  out_ << backend_ << "," << knob << "," << value << "," << ms_per_frame << "," << error.rms_lsb << ","
-       << error.max_lsb;
-  for (const auto& [name, v] : extra) out_ << "," << v;
+  out_ << backend_ << "," << knob << "," << value << "," << csv_number(ms_per_frame) << "," << csv_number(error.rms_lsb)
+       << "," << csv_number(error.max_lsb);
+  for (const auto& [name, v] : extra) out_ << "," << csv_number(v);
   out_ << "\n";
   ++rows_;
 }

@@ -12,6 +12,7 @@ namespace cglab {
 
 // The CSV of a sweep: backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb, then the extra
 // named columns of the sweep's first row. One header line, printed with the first row.
+// Whole numbers (counts: bytes, samples) are written in full, others with six significant digits.
 class BenchCsv {
  public:
   BenchCsv(std::ostream& out, std::string backend) : out_(out), backend_(std::move(backend)) {}

@@ -24,6 +24,17 @@ TEST(BenchCsv, ExtraColumnsFollowTheFixedOnes) {
             "osmesa,near,0.01,2,0,0,0.02,0.03\n");
 }
 
+// Counts such as bytes stay whole (4194304, not 4.1943e+06); measured fractions keep six digits.
+TEST(BenchCsv, CountsAreWrittenInFull) {
+  std::ostringstream out;
+  BenchCsv csv(out, "osmesa");
+  csv.row("samples", "16", 12.345678, ImageError{1.23456789, 17},
+          {{"memory_bytes", 4194304}, {"samples_passed", 1e12}});
+  EXPECT_EQ(out.str(),
+            "backend,knob,value,ms_per_frame,rms_error_lsb,max_error_lsb,memory_bytes,samples_passed\n"
+            "osmesa,samples,16,12.3457,1.23457,17,4194304,1000000000000\n");
+}
+
 TEST(BenchCsv, WithoutExtrasTheHeaderIsTheFixedOne) {
   std::ostringstream out;
   BenchCsv csv(out, "egl");

@@ -380,11 +380,11 @@ class HarnessBenchRunner final : public cglab::BenchRunner {
     const int round = measured_[s.at("method") + "/" + s.at("tessellation")]++;
     const double ms = 10.0 - round;
     if (std::stoi(s.at("tessellation")) > kRendered) {
-      return {ms, cglab::Image{kSize, kSize, std::vector<std::uint8_t>(3 * kSize * kSize)}};
+      return {ms, cglab::Image{kSize, kSize, std::vector<std::uint8_t>(3 * kSize * kSize)}, {}};
     }
     DemoHarness h(std::make_unique<ShadingDemo>(), "flat_fine", settings, kSize,
                   kSize);  // a variant the bench overrides
-    return {ms, h.draw()};
+    return {ms, h.draw(), {}};
   }
   bool backend_offers(const cglab::FramebufferNeeds&) override { return true; }
   void row(const std::string& knob, const std::string& value, const cglab::BenchSample& sample, const cglab::Image&,
