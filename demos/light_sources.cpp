@@ -87,14 +87,21 @@ class LightSources final : public cglab::LitDemo {
     } else {
       glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180);  // no spot
     }
+    // I_in 0.8 instead of GL's default 1 (GL_DIFFUSE and GL_SPECULAR), with the spheres' k_d at most
+    // 0.75 and k_s 0.35: even where l.N = 1 at the highlight (the headlight) a channel's sum stays
+    // below 1 (0.08 * 0.75 + 0.8 * (0.75 + 0.35) = 0.94), so no highlight clips to white
+    // (saturated_pixels is 0 in every variant).
+    const GLfloat intensity[4] = {0.8f, 0.8f, 0.8f, 1};
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, intensity);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, intensity);
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHTING);
 
     scene_.shading.begin(p);
     scene_.draw_wall(p.integer("slices"), {0.6f, 0.6f, 0.65f, 1});
 
-    const GLfloat colours[3][4] = {{0.2f, 0.45f, 0.9f, 1}, {0.9f, 0.75f, 0.2f, 1}, {0.3f, 0.8f, 0.35f, 1}};
-    const GLfloat white[4] = {0.8f, 0.8f, 0.8f, 1};
+    const GLfloat colours[3][4] = {{0.2f, 0.42f, 0.75f, 1}, {0.75f, 0.62f, 0.17f, 1}, {0.27f, 0.7f, 0.3f, 1}};
+    const GLfloat white[4] = {0.35f, 0.35f, 0.35f, 1};
     glMaterialfv(GL_FRONT, GL_SPECULAR, white);
     glMaterialf(GL_FRONT, GL_SHININESS, GLfloat(p.num("shininess")));
     const cglab::Mesh& sphere = scene_.meshes.sphere(p.integer("slices"));

@@ -11,6 +11,7 @@
 // from the light: the inside stays dark where it should be lit.
 #include <cmath>
 
+#include "core/user_text.h"
 #include "lighting/lit_demo.h"
 
 namespace {
@@ -64,8 +65,13 @@ class Materials final : public cglab::LitDemo {
     const cglab::ParamValues& p = f.params;
     scene_.begin(f);
 
-    const GLfloat direction[4] = {-0.4f, 0.8f, 1, 0};  // from the upper left front
+    // From the upper left front, with 0.6 instead of GL's default 1 for GL_DIFFUSE and GL_SPECULAR:
+    // no material's ambient, diffuse and specular terms add up to more than 1 in any channel, so
+    // no highlight clips to white (saturated_pixels is 0 in every variant).
+    const GLfloat direction[4] = {-0.4f, 0.8f, 1, 0}, intensity[4] = {0.6f, 0.6f, 0.6f, 1};
     glLightfv(GL_LIGHT0, GL_POSITION, direction);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, intensity);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, intensity);
     glEnable(GL_LIGHT0);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, p.on("two_side") ? GL_TRUE : GL_FALSE);
     glEnable(GL_LIGHTING);
@@ -105,16 +111,20 @@ class Materials final : public cglab::LitDemo {
     // The opening (around +y) turns towards the eye.
     scene_.draw_open_sphere(p.integer("slices"), p.num("opening"), p.num("tilt"), {0, -0.1, cglab::kSphereZ}, 0.75);
     scene_.shading.end();
+    scene_.label(p.on("two_side") ? "GL_LIGHT_MODEL_TWO_SIDE on\ninside: back material (orange)"
+                                  : "GL_LIGHT_MODEL_TWO_SIDE off\ninside: front material (blue)",
+                 0, 0.98);
   }
 
   // Three material definitions: what glMaterial's parameters do together.
   void draw_kinds(const cglab::ParamValues& p) {
     struct Kind {
+      const char* name;
       GLfloat ambient_and_diffuse[4], specular[4], shininess;
     };
-    const Kind kinds[3] = {{{0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},     // matte: hardly any k_s
-                           {{0.2f, 0.6f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},        // plastic: white k_s
-                           {{0.5f, 0.36f, 0.12f, 1}, {0.95f, 0.75f, 0.35f, 1}, 90}};  // metal: coloured k_s
+    const Kind kinds[3] = {{"matte", {0.75f, 0.3f, 0.3f, 1}, {0.05f, 0.05f, 0.05f, 1}, 2},     // hardly any k_s
+                           {"plastic", {0.2f, 0.55f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, 40},     // white k_s
+                           {"metal", {0.5f, 0.36f, 0.12f, 1}, {0.95f, 0.75f, 0.35f, 1}, 90}};  // coloured k_s
     scene_.shading.begin(p);
     for (int i = 0; i < 3; ++i) {
       glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, kinds[i].ambient_and_diffuse);
@@ -123,6 +133,10 @@ class Materials final : public cglab::LitDemo {
       draw_in_row(i, p);
     }
     scene_.shading.end();
+    for (int i = 0; i < 3; ++i) {
+      label_below(i, std::string(kinds[i].name) + "\nS = " + std::to_string(int(kinds[i].shininess)));
+    }
+    scene_.label("glMaterial: k_d, k_s, S", 0, 0.98);
   }
 
   // GL_EMISSION adds a constant colour: no light needed, and no other surface is lit by it.
@@ -139,6 +153,8 @@ class Materials final : public cglab::LitDemo {
     }
     glMaterialfv(GL_FRONT, GL_EMISSION, none);
     scene_.shading.end();
+    for (int i = 0; i < 3; ++i) label_below(i, "emission\n" + cglab::shortest_number(p.num("emission") * i / 2));
+    scene_.label("GL_EMISSION added to the same k_d", 0, 0.98);
   }
 
   // glColor per sphere. With GL_COLOR_MATERIAL it sets the material property glColorMaterial
@@ -150,13 +166,17 @@ class Materials final : public cglab::LitDemo {
     glMaterialf(GL_FRONT, GL_SHININESS, 30);
     glColorMaterial(GL_FRONT, GLenum(p.choice_value("color_mode")));
     if (p.on("color_material")) glEnable(GL_COLOR_MATERIAL);
-    const GLfloat colours[3][3] = {{0.9f, 0.2f, 0.15f}, {0.2f, 0.8f, 0.25f}, {0.2f, 0.35f, 0.95f}};
+    const GLfloat colours[3][3] = {{0.85f, 0.2f, 0.15f}, {0.2f, 0.8f, 0.25f}, {0.2f, 0.35f, 0.85f}};
     for (int i = 0; i < 3; ++i) {
       glColor3fv(colours[i]);
       scene_.shading.begin(p);  // the shader reads GL_COLOR_MATERIAL's state as uniforms
       draw_in_row(i, p);
     }
     scene_.shading.end();
+    for (int i = 0; i < 3; ++i) label_below(i, std::string("glColor\n") + (i == 0 ? "red" : i == 1 ? "green" : "blue"));
+    scene_.label(p.on("color_material") ? "GL_COLOR_MATERIAL on:\nglColor sets " + p.text("color_mode")
+                                        : "GL_COLOR_MATERIAL off:\nlighting ignores glColor",
+                 0, 0.98);
     glDisable(GL_COLOR_MATERIAL);
     // GL_COLOR_MATERIAL changed the material itself; reset what it may have tracked.
     const GLfloat none[4] = {0, 0, 0, 1};
@@ -167,6 +187,12 @@ class Materials final : public cglab::LitDemo {
     const double aspect = scene_.aspect();
     scene_.draw_sphere(scene_.meshes.sphere(p.integer("slices")), {(i - 1) * 0.62 * aspect, 0, cglab::kSphereZ},
                        std::min(0.27 * aspect, 0.5));
+  }
+
+  // What sphere i of the row is, under it.
+  void label_below(int i, const std::string& text) const {
+    const cglab::SphereProbe& sphere = scene_.spheres().at(i);
+    scene_.label(text, sphere.centre.x, sphere.centre.y - sphere.radius - 0.03);
   }
 };
 

@@ -10,6 +10,10 @@
 // the exponent S (GL_SHININESS), the light's direction l, and with several lights the sum over them.
 // The specular term is what GL computes, Blinn's (h.N)^S, except with reflection=phong (the
 // phong_term variant): the per-pixel shader then draws the lecture's (r.a)^S.
+//
+// The constants keep every sum below 1 in each channel (red at the highlight, where N = h and
+// l.N = 0.93: 0.35 * 0.55 + 0.45 * 0.93 + 0.38 = 0.99), so no sphere clips to white and the summed
+// spheres show what their components add up to (saturated_pixels is 0 in every variant).
 #include "lighting/lit_demo.h"
 
 namespace {
@@ -59,10 +63,10 @@ class PhongComponents final : public cglab::LitDemo {
          ParamSpec::number("shininess", 24, 0, 128, "S: glMaterial GL_SHININESS (GL accepts 0..128)")},
         "gouraud", 48);
     for (auto group : {channel_params("light", {1, 1, 1}, 2, "I_in of GL_LIGHT0 (GL_DIFFUSE and GL_SPECULAR)"),
-                       channel_params("ka", {0.8, 0.3, 0.2}, 1, "k_a: glMaterial GL_AMBIENT"),
-                       channel_params("kd", {0.8, 0.3, 0.2}, 1, "k_d: glMaterial GL_DIFFUSE"),
-                       channel_params("ks", {0.9, 0.9, 0.9}, 1, "k_s: glMaterial GL_SPECULAR"),
-                       channel_params("ke", {0.3, 0.25, 0.0}, 1, "glMaterial GL_EMISSION")}) {
+                       channel_params("ka", {0.55, 0.24, 0.15}, 1, "k_a: glMaterial GL_AMBIENT"),
+                       channel_params("kd", {0.45, 0.2, 0.12}, 1, "k_d: glMaterial GL_DIFFUSE"),
+                       channel_params("ks", {0.38, 0.38, 0.38}, 1, "k_s: glMaterial GL_SPECULAR"),
+                       channel_params("ke", {0.0, 0.15, 0.35}, 1, "glMaterial GL_EMISSION")}) {
       params.insert(params.end(), group.begin(), group.end());
     }
     return {.name = "phong_components",
@@ -74,7 +78,7 @@ class PhongComponents final : public cglab::LitDemo {
                          {"sum", "one sphere: I = I_a k_a + I_in (k_d (l.N) + k_s (h.N)^S)", {{"layout", "sum"}}},
                          {"several_lights",
                           "three lights: the diffuse and specular terms are summed over the lights",
-                          {{"layout", "sum"}, {"lights", "3"}, {"ambient_light", "0.15"}}},
+                          {{"layout", "sum"}, {"lights", "3"}, {"ambient_light", "0.1"}}},
                          {"per_channel",
                           "k_d bluish, k_s white, the light yellow: the highlight has the light's colour",
                           {{"layout", "sum"},
@@ -84,6 +88,9 @@ class PhongComponents final : public cglab::LitDemo {
                            {"ka_r", "0.1"},
                            {"ka_g", "0.35"},
                            {"ka_b", "0.9"},
+                           {"ks_r", "0.6"},
+                           {"ks_g", "0.6"},
+                           {"ks_b", "0.6"},
                            {"light_g", "0.9"},
                            {"light_b", "0.2"},
                            {"ambient_light", "0.2"}}},

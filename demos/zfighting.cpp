@@ -101,9 +101,18 @@ class ZFighting final : public cglab::Demo {
  public:
   cglab::DemoInfo info() const override {
     using cglab::ParamSpec;
-    // near_coplanar: up to which eye distance the gap 0.001·d/10 spans one 16-bit step (near 1, far 100).
-    const std::string resolved =
-        number(cglab::depth::farthest_resolved(0.001 / 10, 1, 100, cglab::depth::resolvable_window_depth(16)));
+    // near_coplanar (separation 0.001, 16 bits, near 1, far 100, distance 10, tilt 60): up to which eye
+    // distance the gap spans one step, and where the first red row lies at the goldens' size and at
+    // the window's default size.
+    const PlanePair near_coplanar{.near = 1,
+                                  .far = 100,
+                                  .distance = 10,
+                                  .separation = 0.001,
+                                  .tilt = std::numbers::pi / 3,
+                                  .single_precision = false};
+    const std::string resolved = number(near_coplanar.resolved_up_to(16));
+    const std::string first_red = number(near_coplanar.nearest_tie(16, 256)) + " at 256x256, " +
+                                  number(near_coplanar.nearest_tie(16, 512)) + " at 512x512";
     return {
         .name = "zfighting",
         .section = "6 Buffer-Konzepte: Depth Buffer, z-Fighting",
@@ -116,7 +125,8 @@ class ZFighting final : public cglab::Demo {
               {{"corners", "float"}, {"depth_bits", "24"}}},
              {"near_coplanar",
               "separation 0.001 (16 bits, near 1, far 100): at least one depth step nearer up to eye distance " +
-                  resolved + "; beyond, rows whose depths round to one step show red, the first at 7.17 (256x256)",
+                  resolved + "; beyond, rows whose depths round to one step show red, the first at " + first_red +
+                  " (each row is one sample)",
               {{"separation", "0.001"}}},
              {"separated",
               "separation 0.02: more than one depth step in every row, the green plane wins",
@@ -176,8 +186,8 @@ class ZFighting final : public cglab::Demo {
   }
 
   // The scene: which share of the visible overlap shows red, the prediction at this frame size, up to
-  // which eye distance the separation spans one step and where the nearest red row is (left out
-  // where no pixel is red: --json has numbers only).
+  // which eye distance the separation spans one step, where the nearest red row is and where the
+  // model predicts it (each left out where there is none: --json has numbers only).
   cglab::Metrics metrics(const cglab::Frame& f) override {
     const PlanePair s = PlanePair::from(f.params);
     const int bits = f.framebuffer.depth_bits;
@@ -188,6 +198,9 @@ class ZFighting final : public cglab::Demo {
                        {"visible_fraction", o.visible_fraction()},
                        {"resolved_up_to_eye_distance", s.resolved_up_to(bits)}});
     if (!std::isnan(o.nearest_red_depth)) m.emplace_back("nearest_red_eye_distance", o.nearest_red_depth);
+    if (const double tie = s.nearest_tie(bits, f.height); !std::isnan(tie) && !s.single_precision) {
+      m.emplace_back("predicted_nearest_red_eye_distance", tie);
+    }
     return m;
   }
 

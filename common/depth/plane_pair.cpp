@@ -79,6 +79,21 @@ double PlanePair::resolved_up_to(int bits) const {
   return depth::farthest_resolved(separation / distance, near, far, depth::resolvable_window_depth(bits));
 }
 
+double PlanePair::nearest_tie(int bits, int height) const {
+  // The step a depth is stored in: the window depth in floats (as llvmpipe computes it), times the
+  // steps in floats, rounded to the nearest whole step.
+  const float n = float(depth::steps(bits));
+  const auto stored = [&](double d) { return std::round(float(depth::window_depth(-d, near, far)) * n); };
+  // The rows whose centres lie kInside inside the planes' near and far edges, as look_at counts.
+  const double lowest = row_at_depth(nearest(), height) + kInside, highest = row_at_depth(farthest(), height) - kInside;
+  double tie = NAN;
+  for (int row = int(std::ceil(lowest - 0.5)); row + 0.5 <= highest; ++row) {
+    const double d = depth_on_row(row + 0.5, height);
+    if (stored(d - depth::ray_gap(separation, d, distance)) >= stored(d)) tie = std::fmin(tie, d);
+  }
+  return tie;
+}
+
 double Overlap::fighting_fraction() const { return red + green ? double(red) / double(red + green) : NAN; }
 double Overlap::visible_fraction() const { return inside ? double(red + green) / double(inside) : 0; }
 

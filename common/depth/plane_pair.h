@@ -14,7 +14,8 @@
 //   which the ray gap s·d/D reaches the nearest resolvable depth in the farthest counted row (one
 //   step of the buffer plus the float rounding of the depths, depth::resolvable_window_depth):
 //   from there on no pixel can fight, so a measured clean separation is at most this, and comes
-//   closer with more rows (--size).
+//   closer with more rows (--size). nearest_tie() predicts the row where red shows first, which
+//   depends on --size for the same reason.
 #pragma once
 #include <functional>
 #include <numbers>
@@ -60,6 +61,12 @@ struct PlanePair {
   double predicted_separation(int bits, int height) const;
   // The eye distance up to which the separation's ray gap spans the resolvable depth.
   double resolved_up_to(int bits) const;
+  // Where the first red stripe lies in a frame `height` rows tall: the eye distance of the nearest
+  // counted row whose two depths at the pixel centre, each computed in floats and rounded to the
+  // nearest of the 2^bits - 1 steps, fall on one step or the green one's on a farther step (NaN: no
+  // row ties). It models the double corners (not `corners=float`) and rounds as llvmpipe does
+  // where no row's depth lies within llvmpipe's float interpolation error of a step's edge.
+  double nearest_tie(int bits, int height) const;
 };
 
 // A value as the messages and variant texts write it: 6 significant digits.

@@ -1,7 +1,7 @@
 // light_sources on real GL pixels: the headlight's l = a puts each highlight where the normal
 // faces the eye; a directional light lights the flat wall evenly, a point light does not; the spot's axis passes
 // through the middle sphere's centre, its cone ends at GL_SPOT_CUTOFF on the wall, GL_SPOT_EXPONENT weights it by (l_N
-// . -l)^t, and per vertex its edge is ragged.
+// . -l)^t, and per vertex its edge is ragged; no highlight clips to white.
 #include <gtest/gtest.h>
 
 #include "support/lit_demo_test.h"
@@ -189,6 +189,19 @@ TEST(LightSources, TheVariantTextsNumbersAreTheParameters) {
 // Every variant names its light at the top of the picture, each line within the frame: text
 // pixels (over 180 in every channel, which the lit wall never reaches: its k_d 0.6..0.65 under
 // the light stays below 0.7 * 255) in the top band; the point and spot pictures also label the marker.
+// I_in 0.8 and k_s 0.35 keep every sphere's sum below 1, also where l = a: no checked pixel of any
+// variant has a channel at 255, per vertex or per pixel.
+TEST(LightSources, NoHighlightClipsToWhite) {
+  for (const char* variant : {"headlight", "point", "directional", "spot", "spot_focused", "spot_gouraud"}) {
+    for (const char* shading : {"gouraud", "per_pixel"}) {
+      DemoHarness h(std::make_unique<LightSourcesDemo>(), variant, {{"shading", shading}}, kSize, kSize);
+      h.draw();
+      EXPECT_GT(h.metric("reference_pixels"), 5000) << variant << " " << shading;
+      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
+    }
+  }
+}
+
 TEST(LightSources, EveryVariantNamesItsLight) {
   for (const char* variant : {"headlight", "point", "directional", "spot", "spot_focused", "spot_gouraud"}) {
     DemoHarness h(std::make_unique<LightSourcesDemo>(), variant, {}, kSize, kSize);

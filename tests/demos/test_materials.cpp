@@ -1,7 +1,8 @@
 // materials on real GL pixels: with GL_LIGHT_MODEL_TWO_SIDE the bowl's inside has the back
 // material, without it the front material; the metrics check the bowl inside and out; plastic's
 // highlight is white and metal's coloured; GL_EMISSION adds its colour and lights nothing else;
-// glColor reaches the material only through GL_COLOR_MATERIAL.
+// glColor reaches the material only through GL_COLOR_MATERIAL; no highlight clips to white, and
+// every sphere is labelled.
 #include <gtest/gtest.h>
 
 #include "support/lit_demo_test.h"
@@ -33,8 +34,10 @@ TEST(Materials, TwoSidedLightingGivesTheInsideTheBackMaterial) {
   const cglab::Image dark = one.draw();
   const std::uint8_t* wrong = pixel_at(dark, lit_scene(one).view(), kInsideX, kInsideY);
   EXPECT_GT(wrong[2], wrong[0]) << "one-sided: the front material (blue)";
-  EXPECT_LT(wrong[0] + wrong[1] + wrong[2], (inside[0] + inside[1] + inside[2]) / 4)
-      << "and the outward normal, which faces away from the light";
+  // The outward normal faces away from the light: only GL's default scene ambient 0.2 times the
+  // front material's k_a (0.2, 0.4, 0.9) is left.
+  const double front[3] = {0.2, 0.4, 0.9};
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(wrong[c], 0.2 * front[c] * 255, 2) << "channel " << c;
 }
 
 // The metric covers the bowl: its outside and, through the opening, its back faces; and it fails
@@ -54,6 +57,34 @@ TEST(Materials, TheMetricsCheckTheBowlInsideAndOut) {
   }
 }
 
+// The light's 0.6 keeps every material's sum below 1: no checked pixel of any variant has a channel
+// at 255, per vertex or per pixel.
+TEST(Materials, NoHighlightClipsToWhite) {
+  for (const char* variant : {"two_side", "one_side", "kinds", "emission", "color_material", "color_ignored"}) {
+    for (const char* shading : {"gouraud", "per_pixel"}) {
+      DemoHarness h(std::make_unique<MaterialsDemo>(), variant, {{"shading", shading}}, kSize, kSize);
+      h.draw();
+      EXPECT_GT(h.metric("reference_pixels"), 5000) << variant << " " << shading;
+      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
+    }
+  }
+}
+
+// Under each sphere of the rows what it is (matte/plastic/metal, its GL_EMISSION, its glColor), in
+// light text on the black background outside the checked pixels (per pixel within 2 LSB).
+TEST(Materials, EverySphereIsLabelled) {
+  for (const char* variant : {"kinds", "emission", "color_material", "color_ignored"}) {
+    DemoHarness h(std::make_unique<MaterialsDemo>(), variant, {{"shading", "per_pixel"}}, kSize, kSize);
+    const cglab::Image frame = h.draw();
+    ASSERT_EQ(lit_scene(h).spheres().size(), 3u) << variant;
+    for (const cglab::SphereProbe& sphere : lit_scene(h).spheres()) {
+      EXPECT_GT(cglab::testing::label_pixels_below(frame, lit_scene(h).view(), sphere), 40)
+          << variant << ": a label under the sphere at x = " << sphere.centre.x;
+    }
+    EXPECT_LE(h.metric("reference_max_error_lsb"), 2) << variant;
+  }
+}
+
 TEST(Materials, PlasticHasAWhiteHighlightAndMetalAColouredOne) {
   DemoHarness h(std::make_unique<MaterialsDemo>(), "kinds", {{"shading", "per_pixel"}}, kSize, kSize);
   const cglab::Image frame = h.draw();
@@ -61,8 +92,10 @@ TEST(Materials, PlasticHasAWhiteHighlightAndMetalAColouredOne) {
   ASSERT_EQ(spheres.size(), 3u);
   const auto plastic = cglab::testing::brightest_pixel(frame, lit_scene(h).view(), spheres[1]);
   const auto metal = cglab::testing::brightest_pixel(frame, lit_scene(h).view(), spheres[2]);
-  EXPECT_GT(plastic[0], 200) << "the green plastic's highlight is white";
-  EXPECT_GT(plastic[2], 200);
+  // White k_s 0.9 under I_in 0.6 adds 0.54 to every channel: the green plastic's red and blue,
+  // which k_d alone keeps below 0.2 (51), rise above 150 at the highlight.
+  EXPECT_GT(plastic[0], 150) << "the green plastic's highlight is white";
+  EXPECT_GT(plastic[2], 150);
   EXPECT_LT(metal[2], metal[0] * 0.6) << "the metal's highlight has its own colour";
 }
 

@@ -1,7 +1,7 @@
 // phong_components on real GL pixels: the component spheres add up to the summed ones, the
 // ambient and emissive spheres are flat, the specular sphere is Blinn's (h.N)^S (the lecture's
 // (r.a)^S only in phong_term) with its peak where N = h, each light adds its own terms, and the
-// highlight takes the light's colour.
+// highlight takes the light's colour; no sum clips to white.
 #include <gtest/gtest.h>
 
 #include "support/lit_demo_test.h"
@@ -158,6 +158,20 @@ TEST(PhongComponents, TheHighlightHasTheLightsColour) {
   EXPECT_GT(highlight[1], highlight[2] + 60);
   const std::uint8_t* diffuse = sphere_pixel(frame, lit_scene(h).view(), sphere, 0.5, -0.5);
   EXPECT_GT(diffuse[2], diffuse[0] + 30) << "the diffuse colour k_d I_in stays blue";
+}
+
+// The constants keep every sum below 1: no sphere pixel of any variant, per vertex or per pixel, has a
+// channel at 255, so the summed spheres show their sums.
+TEST(PhongComponents, NoSphereClipsToWhite) {
+  for (const char* variant : {"components", "sum", "several_lights", "per_channel", "phong_term"}) {
+    for (const char* shading : {"gouraud", "per_pixel"}) {
+      if (std::string(variant) == "phong_term" && std::string(shading) == "gouraud") continue;  // needs the shader
+      DemoHarness h(std::make_unique<PhongComponentsDemo>(), variant, {{"shading", shading}}, kWidth, kHeight);
+      h.draw();
+      EXPECT_GT(h.metric("reference_pixels"), 10000) << variant << " " << shading;
+      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
+    }
+  }
 }
 
 // Under each sphere its name: light text pixels on the black background, none of them inside the

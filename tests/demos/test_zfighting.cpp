@@ -7,6 +7,7 @@
 // scene with nothing visible are usage errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "support/demo_harness.h"
@@ -72,15 +73,44 @@ TEST(ZFighting, EachRowIsOneSampleSoTheResultDependsOnTheSize) {
 }
 
 TEST(ZFighting, NearCoplanarTextStatesTheMetrics) {
+  const std::string text = ZFightingDemo().info().variants[1].meaning;
+  // Each harness reads its metrics from its own frame, before the next one draws.
   DemoHarness h = harness({});
   h.draw();
-  const std::string text = ZFightingDemo().info().variants[1].meaning;
   EXPECT_NE(text.find("eye distance " + number(h.metric("resolved_up_to_eye_distance"))), std::string::npos) << text;
-  char nearest[16];
-  std::snprintf(nearest, sizeof nearest, "%.2f", h.metric("nearest_red_eye_distance"));
-  EXPECT_NE(text.find(std::string("the first at ") + nearest + " (256x256)"), std::string::npos) << text;
   EXPECT_GT(h.metric("nearest_red_eye_distance"), h.metric("resolved_up_to_eye_distance"))
       << "no red row where the gap spans a step";
+  const std::string at_256 = number(h.metric("nearest_red_eye_distance"));
+  DemoHarness window_size = harness({}, 512);
+  window_size.draw();
+  const std::string at_512 = number(window_size.metric("nearest_red_eye_distance"));
+  EXPECT_NE(text.find("the first at " + at_256 + " at 256x256, " + at_512 + " at 512x512"), std::string::npos) << text;
+}
+
+bool has_metric(DemoHarness& h, const std::string& name) {
+  const cglab::Metrics m = h.metrics();
+  return std::any_of(m.begin(), m.end(), [&](const auto& entry) { return entry.first == name; });
+}
+
+// The first red row moves with --size (near_coplanar: 6.77 at 128, 7.17 at 256, 6.96 at 512): the
+// model of each row's two stored depths finds it where the rendered frame shows it. (small_near at
+// 1024x1024 is left out: llvmpipe's float interpolation puts its first red row at 6.94, the
+// model's rounding at 6.85.)
+TEST(ZFighting, TheModelPredictsTheFirstRedRow) {
+  const std::map<std::string, std::vector<int>> sizes{{"near_coplanar", {128, 256, 384, 512, 1024}},
+                                                      {"small_near", {128, 256, 384, 512}}};
+  for (const auto& [variant, variant_sizes] : sizes) {
+    for (int size : variant_sizes) {
+      DemoHarness h = harness({}, size, variant);
+      h.draw();
+      ASSERT_TRUE(has_metric(h, "nearest_red_eye_distance")) << variant << " " << size;
+      EXPECT_DOUBLE_EQ(h.metric("predicted_nearest_red_eye_distance"), h.metric("nearest_red_eye_distance"))
+          << variant << " " << size << "x" << size;
+    }
+  }
+  DemoHarness clean = harness({}, 256, "separated");
+  clean.draw();
+  EXPECT_FALSE(has_metric(clean, "predicted_nearest_red_eye_distance")) << "no row ties";
 }
 
 TEST(ZFighting, CoplanarPlanesShowBothColours) {

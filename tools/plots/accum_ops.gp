@@ -14,7 +14,7 @@ set style fill solid 0.85 border -1
 set boxwidth 0.25
 set grid ytics
 set key outside top center horizontal
-set multiplot layout 2,1 title "glAccum at the frame size: one operation = (t(n steps) − t(none)) / n, n = 64 (ACCUM, ADD, MULT) or 1 (LOAD, RETURN)"
+set multiplot layout 2,1 title "glAccum at the frame size, one operation = (t(n steps) − t(none)) / n\nn = 64 for ACCUM, ADD and MULT, 1 for LOAD and RETURN"
 set ylabel "ms per operation"
 set yrange [0:*]
 plot csv every ::1 using (op_index(strcol(3)) + slot(strcol(1), $7)):($7 > 0.5 ? $9 : 1/0) with boxes lc rgb "#c0504d" title "native (Mesa 16-bit, OSMesa)", \
