@@ -192,14 +192,9 @@ TEST(LightSources, TheVariantTextsNumbersAreTheParameters) {
 // I_in 0.8 and k_s 0.35 keep every sphere's sum below 1, also where l = a: no checked pixel of any
 // variant has a channel at 255, per vertex or per pixel.
 TEST(LightSources, NoHighlightClipsToWhite) {
-  for (const char* variant : {"headlight", "point", "directional", "spot", "spot_focused", "spot_gouraud"}) {
-    for (const char* shading : {"gouraud", "per_pixel"}) {
-      DemoHarness h(std::make_unique<LightSourcesDemo>(), variant, {{"shading", shading}}, kSize, kSize);
-      h.draw();
-      EXPECT_GT(h.metric("reference_pixels"), 5000) << variant << " " << shading;
-      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
-    }
-  }
+  cglab::testing::expect_nothing_clips<LightSourcesDemo>(
+      {"headlight", "point", "directional", "spot", "spot_focused", "spot_gouraud"}, {"gouraud", "per_pixel"}, kSize,
+      kSize);
 }
 
 TEST(LightSources, EveryVariantNamesItsLight) {

@@ -60,14 +60,9 @@ TEST(Materials, TheMetricsCheckTheBowlInsideAndOut) {
 // The light's 0.6 keeps every material's sum below 1: no checked pixel of any variant has a channel
 // at 255, per vertex or per pixel.
 TEST(Materials, NoHighlightClipsToWhite) {
-  for (const char* variant : {"two_side", "one_side", "kinds", "emission", "color_material", "color_ignored"}) {
-    for (const char* shading : {"gouraud", "per_pixel"}) {
-      DemoHarness h(std::make_unique<MaterialsDemo>(), variant, {{"shading", shading}}, kSize, kSize);
-      h.draw();
-      EXPECT_GT(h.metric("reference_pixels"), 5000) << variant << " " << shading;
-      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
-    }
-  }
+  cglab::testing::expect_nothing_clips<MaterialsDemo>(
+      {"two_side", "one_side", "kinds", "emission", "color_material", "color_ignored"}, {"gouraud", "per_pixel"}, kSize,
+      kSize);
 }
 
 // Under each sphere of the rows what it is (matte/plastic/metal, its GL_EMISSION, its glColor), in

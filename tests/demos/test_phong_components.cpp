@@ -163,15 +163,10 @@ TEST(PhongComponents, TheHighlightHasTheLightsColour) {
 // The constants keep every sum below 1: no sphere pixel of any variant, per vertex or per pixel, has a
 // channel at 255, so the summed spheres show their sums.
 TEST(PhongComponents, NoSphereClipsToWhite) {
-  for (const char* variant : {"components", "sum", "several_lights", "per_channel", "phong_term"}) {
-    for (const char* shading : {"gouraud", "per_pixel"}) {
-      if (std::string(variant) == "phong_term" && std::string(shading) == "gouraud") continue;  // needs the shader
-      DemoHarness h(std::make_unique<PhongComponentsDemo>(), variant, {{"shading", shading}}, kWidth, kHeight);
-      h.draw();
-      EXPECT_GT(h.metric("reference_pixels"), 10000) << variant << " " << shading;
-      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << " " << shading;
-    }
-  }
+  cglab::testing::expect_nothing_clips<PhongComponentsDemo>({"components", "sum", "several_lights", "per_channel"},
+                                                            {"gouraud", "per_pixel"}, kWidth, kHeight, 10000);
+  // The lecture's (r.a)^S needs the shader: per pixel only.
+  cglab::testing::expect_nothing_clips<PhongComponentsDemo>({"phong_term"}, {"per_pixel"}, kWidth, kHeight, 10000);
 }
 
 // Under each sphere its name: light text pixels on the black background, none of them inside the

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -29,6 +31,21 @@ inline std::string variant_text(const DemoHarness& h, const std::string& variant
 inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
+
+// No checked sphere pixel of any of `variants` has a channel at 255 (saturated_pixels 0, over more
+// than `min_pixels` checked pixels), lit with each of `shadings`: nothing the lesson shows clips.
+template <typename DemoClass>
+void expect_nothing_clips(std::initializer_list<const char*> variants, std::initializer_list<const char*> shadings,
+                          int width, int height, double min_pixels = 5000) {
+  for (const char* variant : variants) {
+    for (const char* shading : shadings) {
+      DemoHarness h(std::make_unique<DemoClass>(), variant, {{"shading", shading}}, width, height);
+      h.draw();
+      EXPECT_GT(h.metric("reference_pixels"), min_pixels) << variant << ", shading " << shading;
+      EXPECT_EQ(h.metric("saturated_pixels"), 0) << variant << ", shading " << shading;
+    }
+  }
 }
 
 // The pixel whose area contains the view point (x, y).
