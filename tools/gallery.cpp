@@ -271,6 +271,7 @@ void write_gallery(const GalleryRun& run, const std::string& out) {
                         {"ramp_step_lsb", row.tolerance->ramp_step_lsb},
                         {"max_ramp_pixels", row.tolerance->max_ramp_pixels},
                         {"max_edge_pixels", row.tolerance->max_edge_pixels},
+                        {"edge_reach_px", row.tolerance->edge_reach_px},
                         {"reason", row.tolerance->reason}};
     }
     nlohmann::json renders = nlohmann::json::object();

@@ -274,6 +274,7 @@ void Program::print_json(const FrameRunner& runner, const Request& request, cons
                     {"threshold_lsb", compared->tolerance.threshold_lsb},
                     {"max_failing_pixels", compared->tolerance.max_failing_pixels},
                     {"max_edge_pixels", compared->tolerance.max_edge_pixels},
+                    {"edge_reach_px", compared->tolerance.edge_reach_px},
                     {"ramp_step_lsb", compared->tolerance.ramp_step_lsb},
                     {"max_ramp_pixels", compared->tolerance.max_ramp_pixels},
                     {"reason", compared->tolerance.reason}};

@@ -25,7 +25,7 @@ Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
     const double v = entry.value(key, base_value);
     if (!(v >= 0 && v <= max) || v != std::floor(v))
       throw RuntimeError(std::string("tolerance table: ") + key + " must be an integer 0.." +
-                         (max == 255 ? "255" : "1e9"));
+                         (max < 1e9 ? std::to_string(int(max)) : "1e9"));
     return v;
   };
   t.threshold_lsb = int(number("threshold_lsb", base.threshold_lsb, 255));
@@ -33,6 +33,7 @@ Tolerance parse_tolerance(const nlohmann::json& entry, const Tolerance& base) {
   t.ramp_step_lsb = int(number("ramp_step_lsb", base.ramp_step_lsb, 255));
   t.max_ramp_pixels = long(number("max_ramp_pixels", double(base.max_ramp_pixels), 1e9));
   t.max_edge_pixels = long(number("max_edge_pixels", double(base.max_edge_pixels), 1e9));
+  t.edge_reach_px = int(number("edge_reach_px", base.edge_reach_px, 3));
   t.reason = entry.value("reason", base.reason);
   return t;
 }
@@ -76,7 +77,8 @@ CompareResult compare_images(const Image& frame, const Image& golden, const Tole
   result.mean_error_lsb = r.meanerror * 255.0;
   result.rms_error_lsb = r.rms_error * 255.0;
   result.differing_pixels = static_cast<long>(r.nwarn);
-  const PixelCounts counts = count_matches(frame, golden, tolerance.threshold_lsb, tolerance.ramp_step_lsb);
+  const PixelCounts counts =
+      count_matches(frame, golden, tolerance.threshold_lsb, tolerance.ramp_step_lsb, tolerance.edge_reach_px);
   result.failing_pixels = counts.unexplained;
   result.ramp_pixels = counts.ramp;
   result.edge_pixels = counts.edge;

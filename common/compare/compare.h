@@ -9,15 +9,16 @@
 
 namespace cglab {
 
-// A pixel over threshold_lsb is explained as a ramp or an edge one pixel away where it can be
-// (compare/pixel_match.h); the comparison fails when the unexplained pixels, the ramp pixels or
-// the edge pixels are more than their budget.
+// A pixel over threshold_lsb is explained as a ramp or an edge one pixel away, or a mix of the
+// golden's values within edge_reach_px, where it can be (compare/pixel_match.h); the comparison fails when the
+// unexplained pixels, the ramp pixels or the edge pixels are more than their budget.
 struct Tolerance {
   int threshold_lsb = 0;        // a pixel differs when a channel differs by more than this
   long max_failing_pixels = 0;  // pixels that no position tolerance explains
   int ramp_step_lsb = 0;        // the largest step between neighbouring golden pixels that is a ramp
   long max_ramp_pixels = 0;     // pixels explained as a ramp shifted by up to one pixel
-  long max_edge_pixels = 0;     // pixels explained as an edge or line one pixel away
+  long max_edge_pixels = 0;     // pixels explained as an edge or line moved within edge_reach_px
+  int edge_reach_px = 1;        // how far the golden pixels lie that a mixed edge pixel may be between (pixel_match.h)
   std::string reason;           // why, from the table
 };
 
@@ -28,7 +29,7 @@ struct CompareResult {
   double rms_error_lsb = 0;
   long failing_pixels = 0;    // pixels over threshold_lsb that no position tolerance explains
   long ramp_pixels = 0;       // pixels over threshold_lsb explained as a shifted ramp
-  long edge_pixels = 0;       // pixels over threshold_lsb explained as an edge one pixel away
+  long edge_pixels = 0;       // pixels over threshold_lsb explained as an edge moved within edge_reach_px
   long differing_pixels = 0;  // pixels with any difference at all
   Tolerance tolerance;
 };

@@ -30,7 +30,25 @@ bool on_blend(const std::uint8_t* v, const std::uint8_t* p, const std::uint8_t* 
   return lo <= hi;
 }
 
-PixelMatch match_one_way(const Image& image, const Image& reference, int x, int y, int t, int ramp_step) {
+// Whether every channel of v lies within t of [min, max] of `reference` within `reach` of (x, y).
+bool in_neighbourhood_range(const std::uint8_t* v, const Image& reference, int x, int y, int t, int reach) {
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  for (int qy = std::max(0, y - reach); qy <= std::min(reference.height - 1, y + reach); ++qy) {
+    for (int qx = std::max(0, x - reach); qx <= std::min(reference.width - 1, x + reach); ++qx) {
+      const std::uint8_t* q = reference.pixel(qx, qy);
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], int(q[c]));
+        hi[c] = std::max(hi[c], int(q[c]));
+      }
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    if (v[c] < lo[c] - t || v[c] > hi[c] + t) return false;
+  }
+  return true;
+}
+
+PixelMatch match_one_way(const Image& image, const Image& reference, int x, int y, int t, int ramp_step, int reach) {
   const std::uint8_t* v = image.pixel(x, y);
   const std::uint8_t* p = reference.pixel(x, y);
   if (largest_channel_difference(v, p) <= t) return PixelMatch::exact;
@@ -45,21 +63,24 @@ PixelMatch match_one_way(const Image& image, const Image& reference, int x, int 
       best = PixelMatch::edge;
     }
   }
+  if (best == PixelMatch::unexplained && in_neighbourhood_range(v, reference, x, y, t, reach)) best = PixelMatch::edge;
   return best;
 }
 
 }  // namespace
 
-PixelMatch match_pixel(const Image& image, const Image& reference, int x, int y, int threshold_lsb, int ramp_step_lsb) {
-  return std::max(match_one_way(image, reference, x, y, threshold_lsb, ramp_step_lsb),
-                  match_one_way(reference, image, x, y, threshold_lsb, ramp_step_lsb));
+PixelMatch match_pixel(const Image& image, const Image& reference, int x, int y, int threshold_lsb, int ramp_step_lsb,
+                       int reach_px) {
+  return std::max(match_one_way(image, reference, x, y, threshold_lsb, ramp_step_lsb, reach_px),
+                  match_one_way(reference, image, x, y, threshold_lsb, ramp_step_lsb, reach_px));
 }
 
-PixelCounts count_matches(const Image& image, const Image& reference, int threshold_lsb, int ramp_step_lsb) {
+PixelCounts count_matches(const Image& image, const Image& reference, int threshold_lsb, int ramp_step_lsb,
+                          int reach_px) {
   PixelCounts counts;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const PixelMatch m = match_pixel(image, reference, x, y, threshold_lsb, ramp_step_lsb);
+      const PixelMatch m = match_pixel(image, reference, x, y, threshold_lsb, ramp_step_lsb, reach_px);
       if (m == PixelMatch::exact) continue;
       ++counts.over_threshold;
       if (m == PixelMatch::ramp) ++counts.ramp;

@@ -1,31 +1,46 @@
 // The position-tolerant comparison on synthetic images: what another conformant rasterizer may
-// change passes (an edge or line one pixel away, a ramp shifted by a pixel), what changes the
-// picture fails (a shape 1 % smaller, a flat area 2 LSB off, a vanished line, a ramp 10 LSB off).
+// change passes (an edge or line one pixel away, a ramp shifted by a pixel, a corner where three
+// colours mix, a line two pixels away where the reach is 2), what changes the picture fails (a
+// shape 1 % smaller, a flat area 2 LSB off, a vanished line, a ramp 10 LSB off).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "compare/compare.h"
 #include "compare/pixel_match.h"
+#include "core/errors.h"
 
 namespace cglab {
 namespace {
 
 constexpr int kSize = 256;
 
-Image paint(const std::function<int(int, int)>& grey) {
+Image paint_rgb(const std::function<std::array<int, 3>(int, int)>& rgb) {
   Image image;
   image.width = image.height = kSize;
   image.rgb.resize(size_t(kSize) * kSize * 3);
   for (int y = 0; y < kSize; ++y) {
     for (int x = 0; x < kSize; ++x) {
+      const std::array<int, 3> c = rgb(x, y);
       std::uint8_t* p = image.pixel(x, y);
-      p[0] = p[1] = p[2] = std::uint8_t(grey(x, y));
+      for (int i = 0; i < 3; ++i) p[i] = std::uint8_t(c[i]);
     }
   }
   return image;
+}
+
+Image paint(const std::function<int(int, int)>& grey) {
+  return paint_rgb([&](int x, int y) {
+    const int g = grey(x, y);
+    return std::array<int, 3>{g, g, g};
+  });
 }
 
 Image disc(double radius) {
@@ -101,6 +116,56 @@ TEST(PixelMatch, AVanishedLineIsUnexplained) {
   EXPECT_EQ(match_pixel(without, golden, 60, 10, 1, 4), PixelMatch::unexplained);
   const Image moved = paint([](int x, int) { return x == 61 ? 255 : 0; });
   EXPECT_EQ(count_matches(moved, golden, 1, 4).unexplained, 0);
+}
+
+TEST(PixelMatch, AMixOfThreeNeighboursWhereEdgesMeetIsAnEdgePixel) {
+  // Four colours meet at (100, 100); the frame's corner pixel mixes three of them, as a sub-pixel
+  // move averaged over jittered images does. No blend of two golden pixels is that colour.
+  const Image golden = paint_rgb([](int x, int y) {
+    return std::array<int, 3>{x < 100 ? 200 : 20, y < 100 ? 200 : 20, 60};
+  });
+  Image mixed = golden;
+  std::uint8_t* p = mixed.pixel(100, 100);
+  p[0] = 80;
+  p[1] = 140;
+  EXPECT_EQ(match_pixel(mixed, golden, 100, 100, 1, 4), PixelMatch::edge);
+  // The same pixel off in a channel the neighbourhood does not vary (blue 60 everywhere) is not.
+  p[2] = 63;
+  EXPECT_EQ(match_pixel(mixed, golden, 100, 100, 1, 4), PixelMatch::unexplained);
+}
+
+TEST(PixelMatch, ALineTwoPixelsAwayIsAnEdgePixelOnlyWithReachTwo) {
+  const Image golden = paint([](int x, int) { return x == 60 ? 255 : 0; });
+  const Image moved = paint([](int x, int) { return x == 62 ? 255 : 0; });
+  EXPECT_EQ(match_pixel(moved, golden, 62, 10, 1, 4), PixelMatch::unexplained);
+  EXPECT_EQ(match_pixel(moved, golden, 62, 10, 1, 4, 2), PixelMatch::edge);
+  EXPECT_EQ(count_matches(moved, golden, 1, 4, 2).unexplained, 0);
+  // Three pixels away is too far even so, and a vanished line stays unexplained.
+  const Image farther = paint([](int x, int) { return x == 63 ? 255 : 0; });
+  EXPECT_EQ(match_pixel(farther, golden, 63, 10, 1, 4, 2), PixelMatch::unexplained);
+  const Image without = paint([](int, int) { return 0; });
+  EXPECT_EQ(match_pixel(without, golden, 60, 10, 1, 4, 2), PixelMatch::unexplained);
+}
+
+TEST(PixelMatch, WithReachTwoAShapeOnePercentSmallerStillFails) {
+  Tolerance reach_two = budgets();
+  reach_two.edge_reach_px = 2;
+  const CompareResult smaller = compare_images(disc(79.2), disc(80), reach_two);
+  EXPECT_FALSE(smaller.passed);
+  EXPECT_GT(smaller.edge_pixels, 64);
+}
+
+TEST(PixelMatch, TheTableSetsTheReachPerDemoAndRefusesMoreThanThree) {
+  const std::string table =
+      (std::filesystem::temp_directory_path() / ("cglab_reach_" + std::to_string(getpid()) + ".json")).string();
+  {
+    std::ofstream(table) << R"({"default": {"threshold_lsb": 1, "reason": "r"},
+      "overrides": {"lines": {"edge_reach_px": 2}, "too_far": {"edge_reach_px": 4}}})";
+  }
+  EXPECT_EQ(tolerance_for(table, "polygons", "v").edge_reach_px, 1);
+  EXPECT_EQ(tolerance_for(table, "lines", "v").edge_reach_px, 2);
+  EXPECT_THROW(tolerance_for(table, "too_far", "v"), RuntimeError);
+  std::filesystem::remove(table);
 }
 
 }  // namespace

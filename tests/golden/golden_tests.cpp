@@ -7,7 +7,9 @@
 // rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
 // this check catches a leak. With --pending FILE (label cross: the goldens on another rasterizer)
 // the variants FILE lists must still fail: known failures, each with its reason; with --metrics
-// FILE the variants it lists are checked by their metrics instead of their pixels.
+// FILE the variants it lists are checked by their metrics instead of their pixels; with
+// --cannot-render FILE the variants it lists must end with the error it names (a renderer without
+// what they need).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "process.h"
 #include "suite.h"
 
 namespace cglab::suite {
@@ -41,30 +44,36 @@ struct MetricBound {
 std::map<std::string, std::vector<MetricBound>> metric_checks;
 std::string metrics_file;
 
-std::map<std::string, std::vector<MetricBound>> read_metric_checks(const std::string& file) {
+// The lines of a tab-separated list (# starts a comment), each split into `n` fields, the last one
+// the rest of the line; throws RuntimeError naming the file and line where a field is missing or empty.
+std::vector<std::vector<std::string>> read_table(const std::string& file, size_t n) {
   std::ifstream in(file);
   if (!in) throw RuntimeError("cannot read " + file);
-  std::map<std::string, std::vector<MetricBound>> checks;
+  std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
-    std::string demo, variant, low, high;
-    MetricBound b;
-    std::getline(fields, demo, '\t');
-    std::getline(fields, variant, '\t');
-    std::getline(fields, b.metric, '\t');
-    std::getline(fields, low, '\t');
-    std::getline(fields, high, '\t');
-    std::getline(fields, b.why);
+    std::vector<std::string> row(n);
+    for (size_t i = 0; i < n; ++i) std::getline(fields, row[i], i + 1 < n ? '\t' : '\n');
+    if (std::any_of(row.begin(), row.end(), [](const std::string& f) { return f.empty(); }))
+      throw RuntimeError("malformed line in " + file + ": " + line);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::map<std::string, std::vector<MetricBound>> read_metric_checks(const std::string& file) {
+  std::map<std::string, std::vector<MetricBound>> checks;
+  for (const auto& row : read_table(file, 6)) {
+    MetricBound b{row[2], 0, 0, row[5]};
     try {
-      b.low = std::stod(low);
-      b.high = std::stod(high);
+      b.low = std::stod(row[3]);
+      b.high = std::stod(row[4]);
     } catch (const std::exception&) {
-      throw RuntimeError("malformed line in " + file + ": " + line);
+      throw RuntimeError("malformed bounds in " + file + ": " + row[3] + " " + row[4]);
     }
-    if (demo.empty() || variant.empty() || b.metric.empty() || b.why.empty() || !(b.low <= b.high))
-      throw RuntimeError("malformed line in " + file + ": " + line);
-    checks[demo + "/" + variant].push_back(b);
+    if (!(b.low <= b.high)) throw RuntimeError("malformed bounds in " + file + ": " + row[3] + " " + row[4]);
+    checks[row[0] + "/" + row[1]].push_back(b);
   }
   return checks;
 }
@@ -85,20 +94,45 @@ std::string missed_bounds(const Render& r, const std::vector<MetricBound>& bound
 }
 
 std::map<std::string, std::string> read_pending(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw RuntimeError("cannot read " + file);
   std::map<std::string, std::string> known;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string demo, variant, why;
-    std::getline(fields, demo, '\t');
-    std::getline(fields, variant, '\t');
-    std::getline(fields, why);
-    if (demo.empty() || variant.empty() || why.empty()) throw RuntimeError("malformed line in " + file + ": " + line);
-    known[demo + "/" + variant] = why;
-  }
+  for (const auto& row : read_table(file, 3)) known[row[0] + "/" + row[1]] = row[2];
   return known;
+}
+
+// --cannot-render FILE (label cross): "demo<TAB>variant<TAB>error<TAB>why" lines of variants this
+// renderer cannot draw (softpipe has no multisampled buffer: GL_MAX_SAMPLES 1). Each must end with
+// exactly that error, in its batch and as a process of its own (that one line on stderr, exit 1).
+// A wrong render of the same demo that does not render must end with one of the demo's errors.
+struct CannotRender {
+  std::string error, why;
+};
+std::map<std::string, CannotRender> cannot_render;
+std::string cannot_render_file;
+
+std::map<std::string, CannotRender> read_cannot_render(const std::string& file) {
+  std::map<std::string, CannotRender> expected;
+  for (const auto& row : read_table(file, 4)) expected[row[0] + "/" + row[1]] = {row[2], row[3]};
+  return expected;
+}
+
+// Whether `error` is one that the --cannot-render list expects of some variant of `demo`.
+bool expected_error_of(const std::string& demo, const std::string& error) {
+  return std::any_of(cannot_render.begin(), cannot_render.end(), [&](const auto& entry) {
+    return entry.first.rfind(demo + "/", 0) == 0 && entry.second.error == error;
+  });
+}
+
+// A variant the list says cannot render: the batch's error is the listed one, and the demo run
+// alone for it ends with that one line on stderr and exit code 1.
+void check_cannot_render(const std::string& demo, const std::string& variant, const Render& r,
+                         const CannotRender& expected) {
+  EXPECT_FALSE(r.rendered()) << demo << "/" << variant << " now renders on " << r.renderer << ": remove its line ("
+                             << expected.why << ") from " << cannot_render_file;
+  if (r.rendered()) return;
+  EXPECT_EQ(r.error, expected.error) << demo << "/" << variant;
+  const ProcessResult alone = run_process({paths.bin_dir + "/" + demo, "--headless", "--variant", variant});
+  EXPECT_EQ(alone.exit_code, 1) << demo << "/" << variant << ": " << alone.err;
+  EXPECT_EQ(alone.err, demo + ": error: " + expected.error + "\n") << demo << "/" << variant;
 }
 
 std::string test_name(std::string s) {
@@ -155,11 +189,13 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
   } catch (const RuntimeError& e) {
     FAIL() << e.what();
   }
+  const auto cannot = cannot_render.find(shared->demo + "/" + variant);
+  if (expect_pass && cannot != cannot_render.end())
+    return check_cannot_render(shared->demo, variant, *r, cannot->second);
+  // A wrong render that this renderer cannot draw (more samples than it has) cannot match its
+  // golden either; it must fail the way the list expects of its demo.
+  if (!expect_pass && !r->rendered() && expected_error_of(shared->demo, r->error)) return;
   const auto known = pending.find(shared->demo + "/" + variant);
-  if (known != pending.end() && !r->rendered()) return;  // known not to render here: it cannot pass
-  // On another rasterizer (--pending) a wrong render it cannot draw (more samples than it has)
-  // cannot match its golden either.
-  if (!expect_pass && !pending_file.empty() && !r->rendered()) GTEST_SKIP() << r->error;
   ASSERT_TRUE(r->rendered()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << r->error;
   const auto by_metrics = metric_checks.find(shared->demo + "/" + variant);
   if (by_metrics != metric_checks.end()) {
@@ -225,22 +261,13 @@ struct WrongRender {
 };
 
 std::vector<WrongRender> read_wrong_renders(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw RuntimeError("cannot read " + file);
   std::vector<WrongRender> cases;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    WrongRender w;
-    std::string settings;
-    std::getline(fields, w.demo, '\t');
-    std::getline(fields, w.variant, '\t');
-    std::getline(fields, settings, '\t');
-    std::getline(fields, w.why);
-    std::istringstream each(settings);
+  for (const auto& row : read_table(file, 4)) {
+    WrongRender w{row[0], row[1], row[3], {}};
+    std::istringstream each(row[2]);
     for (std::string s; each >> s;) w.settings.push_back(s);
-    if (w.demo.empty() || w.variant.empty() || w.settings.empty())
-      throw RuntimeError("malformed line in " + file + ": " + line);
+    if (w.settings.empty())
+      throw RuntimeError("malformed line in " + file + ": no settings for " + row[0] + "/" + row[1]);
     cases.push_back(w);
   }
   return cases;
@@ -400,6 +427,8 @@ int main(int argc, char** argv) {
       pending_file = value;
     else if (flag == "--metrics")
       metrics_file = value;
+    else if (flag == "--cannot-render")
+      cannot_render_file = value;
     else {
       std::cerr << "golden_tests: usage: unknown option " << flag << "\n";
       return 2;
@@ -408,13 +437,14 @@ int main(int argc, char** argv) {
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
       int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
     std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
-                 "FILE | --state-leaks) [--pending FILE] [--metrics FILE]\n";
+                 "FILE | --state-leaks) [--pending FILE] [--metrics FILE] [--cannot-render FILE]\n";
     return 2;
   }
   try {
     if (demos(paths).empty()) throw cglab::RuntimeError("the demo list " + paths.demo_list + " is empty");
     if (!pending_file.empty()) pending = read_pending(pending_file);
     if (!metrics_file.empty()) metric_checks = read_metric_checks(metrics_file);
+    if (!cannot_render_file.empty()) cannot_render = read_cannot_render(cannot_render_file);
     if (!backend.empty()) register_goldens(backend);
     if (!wrong_renders.empty()) {
       register_wrong_renders(wrong_renders);
