@@ -19,12 +19,21 @@ target_compile_definitions(cglab_test_support PUBLIC CGLAB_SOURCE_DIR="${PROJECT
 target_link_libraries(cglab_test_support PUBLIC cglab_app cglab_toolkit cglab_geometry cglab_depth cglab_lighting cglab_accum cglab_aa
                       cglab_color GTest::gtest_main)
 
+# What the labels unit, cli and golden run, and nothing else: `make test-sanitize` builds only this
+# (a test executable that is not built has no tests to list, so each unit and cli folder joins it).
+add_custom_target(unit_cli_golden_tests)
+get_property(demos GLOBAL PROPERTY CGLAB_DEMOS)
+add_dependencies(unit_cli_golden_tests cglab_suite ${demos})
+
 # cglab_test_folder(FOLDER LABEL [TIMEOUT]): tests/FOLDER/test_*.cpp as one executable.
 function(cglab_test_folder folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   add_executable(${folder}_tests ${sources})
   target_link_libraries(${folder}_tests PRIVATE cglab_test_support)
   gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+  if(label MATCHES "^(unit|cli)$")
+    add_dependencies(unit_cli_golden_tests ${folder}_tests)
+  endif()
 endfunction()
 
 cglab_test_folder(core unit)
@@ -61,6 +70,7 @@ set(golden_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.
     --golden ${PROJECT_SOURCE_DIR}/golden --out ${CGLAB_TEST_OUT})
 add_executable(golden_tests golden/golden_tests.cpp)
 target_link_libraries(golden_tests PRIVATE cglab_suite_lib GTest::gtest)
+add_dependencies(unit_cli_golden_tests golden_tests)
 set(headless_backends)
 if(CGLAB_HAVE_OSMESA)
   list(APPEND headless_backends osmesa)
