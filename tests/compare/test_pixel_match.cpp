@@ -48,7 +48,14 @@ Image disc(double radius) {
 }
 
 // The default's shape: 1 LSB, no unexplained pixel, steps up to 4 LSB are ramps, budgets of 64.
-Tolerance budgets() { return {.threshold_lsb = 1, .ramp_step_lsb = 4, .max_ramp_pixels = 64, .max_edge_pixels = 64}; }
+Tolerance budgets() {
+  Tolerance t;  // member by member: the rest keep their defaults without a missing-initializer warning
+  t.threshold_lsb = 1;
+  t.ramp_step_lsb = 4;
+  t.max_ramp_pixels = 64;
+  t.max_edge_pixels = 64;
+  return t;
+}
 
 TEST(PixelMatch, AnEdgeOnePixelAwayIsAnEdgePixel) {
   const Image golden = paint([](int x, int) { return x < 100 ? 20 : 230; });
