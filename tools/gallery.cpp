@@ -115,7 +115,8 @@ std::string difference_cell(const GalleryRow& row) {
   }
   if (!worst) return "<td class=cell>none</td>";
   return "<td class=cell><span class=render><img src=\"" + html_escape(worst->diff) +
-         "\" alt=\"difference\"></span><br>" + worst_backend + " − golden, ×32, red over the tolerance</td>";
+         "\" alt=\"difference\"></span><br>" + worst_backend +
+         " − golden, ×32; red unexplained, yellow edge, blue ramp</td>";
 }
 
 std::string header(const GalleryRun& run, bool with_demo) {

@@ -88,6 +88,8 @@ CompareResult compare_images(const Image& frame, const Image& golden, const Tole
 }
 
 Image amplified_difference(const Image& frame, const Image& golden, const Tolerance& tolerance) {
+  // Over the threshold, the colour says what the comparison made of the pixel (pixel_match.h).
+  static const std::uint8_t kClassColour[4][3] = {{0, 0, 0}, {0, 160, 255}, {255, 200, 0}, {255, 0, 0}};
   Image diff = frame;
   for (int y = 0; y < frame.height; ++y) {
     for (int x = 0; x < frame.width; ++x) {
@@ -101,8 +103,9 @@ Image amplified_difference(const Image& frame, const Image& golden, const Tolera
         d[c] = static_cast<std::uint8_t>(std::min(255, e * 32));
       }
       if (worst > tolerance.threshold_lsb) {
-        d[0] = 255;
-        d[1] = d[2] = 0;
+        const PixelMatch match =
+            match_pixel(frame, golden, x, y, tolerance.threshold_lsb, tolerance.ramp_step_lsb, tolerance.edge_reach_px);
+        std::copy_n(kClassColour[int(match)], 3, d);
       }
     }
   }

@@ -51,7 +51,8 @@ Tolerance tolerance_for(const std::string& table_path, const std::string& demo, 
 // Compares a frame with its golden. Throws RuntimeError when their sizes differ.
 CompareResult compare_images(const Image& frame, const Image& golden, const Tolerance& tolerance);
 
-// |frame - golden| amplified 32 times (1 LSB becomes visible), pixels over the threshold in red.
+// |frame - golden| amplified 32 times (1 LSB becomes visible); a pixel over the threshold in the
+// colour of what the comparison made of it: red unexplained, yellow an edge pixel, blue a ramp pixel.
 Image amplified_difference(const Image& frame, const Image& golden, const Tolerance& tolerance);
 
 // The entry points a demo finds with dlsym in libcglab_compare.so.

@@ -1,7 +1,8 @@
 // The position-tolerant comparison on synthetic images: what another conformant rasterizer may
 // change passes (an edge or line one pixel away, a ramp shifted by a pixel, a corner where three
 // colours mix, a line two pixels away where the reach is 2), what changes the picture fails (a
-// shape 1 % smaller, a flat area 2 LSB off, a vanished line, a ramp 10 LSB off).
+// shape 1 % smaller, a flat area 2 LSB off, a vanished line, a ramp 10 LSB off), and the difference
+// picture shows which pixel is which.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -123,6 +124,26 @@ TEST(PixelMatch, AVanishedLineIsUnexplained) {
   EXPECT_EQ(match_pixel(without, golden, 60, 10, 1, 4), PixelMatch::unexplained);
   const Image moved = paint([](int x, int) { return x == 61 ? 255 : 0; });
   EXPECT_EQ(count_matches(moved, golden, 1, 4).unexplained, 0);
+}
+
+TEST(PixelMatch, TheDifferencePictureColoursEachPixelByItsClass) {
+  const Image golden = paint([](int x, int) { return x < 100 ? 20 : 230; });
+  Image frame = paint([](int x, int) { return x < 101 ? 20 : 230; });  // the edge one pixel to the right
+  frame.pixel(30, 30)[0] = 21;                                         // 1 LSB: within the threshold
+  frame.pixel(40, 40)[0] = 60;                                         // unexplained on a flat area
+  const Image diff = amplified_difference(frame, golden, budgets());
+  const auto rgb = [&](int x, int y) {
+    return std::array<int, 3>{diff.pixel(x, y)[0], diff.pixel(x, y)[1], diff.pixel(x, y)[2]};
+  };
+  EXPECT_EQ(rgb(100, 7), (std::array<int, 3>{255, 200, 0}));  // edge: yellow
+  EXPECT_EQ(rgb(40, 40), (std::array<int, 3>{255, 0, 0}));    // unexplained: red
+  EXPECT_EQ(rgb(30, 30), (std::array<int, 3>{32, 0, 0}));     // 1 LSB amplified 32 times
+  EXPECT_EQ(rgb(10, 10), (std::array<int, 3>{0, 0, 0}));      // equal
+  const Image steep = paint([](int x, int) { return 2 * std::clamp(x, 20, 120); });
+  const Image steep_shifted = paint([](int x, int) { return 2 * std::clamp(x + 1, 20, 120); });
+  const Image ramp_diff = amplified_difference(steep_shifted, steep, budgets());
+  EXPECT_EQ(match_pixel(steep_shifted, steep, 60, 5, 1, 4), PixelMatch::ramp);
+  EXPECT_EQ(ramp_diff.pixel(60, 5)[2], 255);  // ramp: blue
 }
 
 TEST(PixelMatch, AMixOfThreeNeighboursWhereEdgesMeetIsAnEdgePixel) {
