@@ -200,11 +200,12 @@ class Shading final : public cglab::Demo {
       glShadeModel(GL_SMOOTH);  // Gouraud: vertex colours interpolated
     }
     if (panel.method == "phong") phong().use(cglab::lighting::SpecularTerm::blinn);
-    if (p.text("overlay") != "none") {
+    if (panel.overlay != "none") {  // the panel's own overlay: the table's top row has one whatever --set overlay says
       glEnable(GL_POLYGON_OFFSET_FILL);  // the overlay's lines and dots lie on the surface
       glPolygonOffset(1, 1);
     }
     cglab::draw_mesh(mesh);
+    glDisable(GL_POLYGON_OFFSET_FILL);
     glUseProgram(0);  // the overlay and the labels are unlit, and the colour bar smooth
     glShadeModel(GL_SMOOTH);
     glDisable(GL_LIGHTING);
