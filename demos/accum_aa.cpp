@@ -31,6 +31,7 @@ constexpr double kFovY = 40, kNear = 1, kFar = 60;
 constexpr double kCardZ = -7, kCardX = -1.25, kCardY = 0.45, kCardHalf = 0.6, kCardTilt = 25;  // degrees
 constexpr int kReferencePasses = 1024;                                                         // a 32 x 32 grid
 constexpr int kZoom = 6;
+constexpr double kPoleWidth = 0.012;
 
 // The unjittered camera: looking slightly down at the floor.
 void use_camera(int width, int height, const cglab::accum::Jitter& jitter) {
@@ -94,12 +95,18 @@ void draw_scene() {
   glColor3f(0.45f, 0.75f, 1.0f);
   cglab::shapes::star(0.4f);
   glPopMatrix();
+  // Thin poles, leaning: quads 0.012 wide, about 1.4 pixels near and half a pixel far at 256x256,
+  // so that one image breaks them up into dashes. Polygons, not GL_LINES: which pixels a line
+  // covers may differ by one between implementations, a polygon's only where an edge meets a pixel
+  // centre.
   glColor3f(1, 1, 1);
-  glBegin(GL_LINES);  // thin poles, leaning: one pixel wide, they break up into dashes
+  glBegin(GL_QUADS);
   for (int i = 0; i < 6; ++i) {
-    const double x = 0.5 + 0.3 * i, z = -3 - 1.2 * i;
-    glVertex3d(x, -1.5, z);
-    glVertex3d(x + 0.3, 0.1, z);
+    const glm::dvec3 foot(0.5 + 0.3 * i, -1.5, -3 - 1.2 * i), top = foot + glm::dvec3(0.3, 1.6, 0);
+    const glm::dvec3 across = kPoleWidth / 2 * glm::normalize(glm::dvec3(top.y - foot.y, foot.x - top.x, 0));
+    for (const glm::dvec3& corner : {foot - across, foot + across, top + across, top - across}) {
+      glVertex3d(corner.x, corner.y, corner.z);
+    }
   }
   glEnd();
 }

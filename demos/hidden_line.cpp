@@ -194,13 +194,24 @@ class HiddenLine final : public cglab::Demo {
     cglab::draw_frame(picture);
   }
 
-  // Edge pixels of the picture; in the difference view the missing and extra ones.
+  // Edge pixels of the picture and the box around them (which cube, seen how); in the difference
+  // view the missing and extra ones.
   cglab::Metrics metrics(const cglab::Frame& f) override {
-    const std::vector<std::uint8_t> rgb = cglab::read_frame(f.width, f.height).rgb;
+    const cglab::Image frame = cglab::read_frame(f.width, f.height);
+    const std::vector<std::uint8_t>& rgb = frame.rgb;
     if (f.params.text("view") == "image") {
       double edge = 0;
-      for (size_t i = 0; i < rgb.size(); i += 3) edge += lit(&rgb[i]);
-      return {{"edge_pixels", edge}};
+      int left = f.width, right = -1, top = f.height, bottom = -1;
+      for (int y = 0; y < f.height; ++y) {
+        for (int x = 0; x < f.width; ++x) {
+          if (!lit(frame.pixel(x, y))) continue;
+          ++edge;
+          left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+        }
+      }
+      return {{"edge_pixels", edge},
+              {"outline_width_px", double(std::max(0, right - left + 1))},
+              {"outline_height_px", double(std::max(0, bottom - top + 1))}};
     }
     double missing = 0, extra = 0;
     for (size_t i = 0; i < rgb.size(); i += 3) {

@@ -86,19 +86,16 @@ add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
          --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
 set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 # The same goldens on two other rasterizers (label cross): llvmpipe with 128-bit vectors and
-# softpipe, each with its wrong renders. The variants still known to fail on softpipe are listed,
-# with why, in tests/golden/cross_pending_softpipe.tsv (each must still fail there), those it
-# cannot render (no multisampling) with the error they must end with in
-# tests/golden/cross_cannot_render_softpipe.tsv; the pictures meant to differ are checked by their
-# metrics (tests/golden/cross_metrics.tsv).
+# softpipe, each with its wrong renders. The variants softpipe cannot render (no multisampling)
+# must end with the error tests/golden/cross_cannot_render_softpipe.tsv names; the pictures meant
+# to differ are checked by their metrics (tests/golden/cross_metrics.tsv).
 if(CGLAB_HAVE_OSMESA)
   foreach(renderer llvmpipe128 softpipe)
     set(cross_args --bin ${CMAKE_BINARY_DIR}/bin --demos ${CMAKE_BINARY_DIR}/demos.txt
         --golden ${PROJECT_SOURCE_DIR}/golden --out ${CGLAB_TEST_OUT}/cross-${renderer})
     if(renderer STREQUAL softpipe)
       set(cross_env GALLIUM_DRIVER=softpipe)
-      list(APPEND cross_args --pending ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_pending_softpipe.tsv
-           --cannot-render ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_cannot_render_softpipe.tsv)
+      list(APPEND cross_args --cannot-render ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_cannot_render_softpipe.tsv)
     else()
       set(cross_env LP_NATIVE_VECTOR_WIDTH=128)
     endif()

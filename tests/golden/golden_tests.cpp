@@ -5,11 +5,9 @@
 // every comparison can fail. With --state-leaks, every variant of every demo is rendered after
 // every other variant of the same demo in one context and must be, byte for byte, the variant
 // rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
-// this check catches a leak. With --pending FILE (label cross: the goldens on another rasterizer)
-// the variants FILE lists must still fail: known failures, each with its reason; with --metrics
-// FILE the variants it lists are checked by their metrics instead of their pixels; with
-// --cannot-render FILE the variants it lists must end with the error it names (a renderer without
-// what they need).
+// this check catches a leak. On another rasterizer (label cross), with --metrics FILE the variants
+// it lists are checked by their metrics instead of their pixels, and with --cannot-render FILE the
+// variants it lists must end with the error it names (a renderer without what they need).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,11 +25,6 @@ namespace {
 
 Paths paths;
 std::string out_dir;
-// --pending FILE (the cross label): "demo<TAB>variant<TAB>why" lines of variants known to fail on
-// the renderer of this run; each must still fail, so the list stays exact.
-std::map<std::string, std::string> pending;
-std::string pending_file;
-
 // --metrics FILE (label cross): "demo<TAB>variant<TAB>metric<TAB>low<TAB>high<TAB>why" lines. A picture
 // whose pixels are meant to differ between rasterizers (z-fighting stripes, quantised depth) is
 // checked on another rasterizer by what it teaches: each metric of its --json within [low, high];
@@ -91,12 +84,6 @@ std::string missed_bounds(const Render& r, const std::vector<MetricBound>& bound
     }
   }
   return missed;
-}
-
-std::map<std::string, std::string> read_pending(const std::string& file) {
-  std::map<std::string, std::string> known;
-  for (const auto& row : read_table(file, 3)) known[row[0] + "/" + row[1]] = row[2];
-  return known;
 }
 
 // --cannot-render FILE (label cross): "demo<TAB>variant<TAB>error<TAB>why" lines of variants this
@@ -195,7 +182,6 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
   // A wrong render that this renderer cannot draw (more samples than it has) cannot match its
   // golden either; it must fail the way the list expects of its demo.
   if (!expect_pass && !r->rendered() && expected_error_of(shared->demo, r->error)) return;
-  const auto known = pending.find(shared->demo + "/" + variant);
   ASSERT_TRUE(r->rendered()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << r->error;
   const auto by_metrics = metric_checks.find(shared->demo + "/" + variant);
   if (by_metrics != metric_checks.end()) {
@@ -210,10 +196,7 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
   }
   const std::string& png = shared->jobs[i].out_png;
   const Check c = check(paths, shared->demo, variant, png);
-  if (expect_pass && known != pending.end()) {
-    EXPECT_FALSE(c.passed()) << shared->demo << "/" << variant << " now passes on " << r->renderer
-                             << ": remove its line (" << known->second << ") from " << pending_file;
-  } else if (expect_pass) {
+  if (expect_pass) {
     EXPECT_TRUE(c.passed()) << shared->demo << "/" << variant << " on " << shared->backend << ": " << describe(c)
                             << " (see " << png << ", .golden.png, .diff.png)";
   } else {
@@ -423,8 +406,6 @@ int main(int argc, char** argv) {
       backend = value;
     else if (flag == "--wrong-renders")
       wrong_renders = value;
-    else if (flag == "--pending")
-      pending_file = value;
     else if (flag == "--metrics")
       metrics_file = value;
     else if (flag == "--cannot-render")
@@ -437,12 +418,11 @@ int main(int argc, char** argv) {
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
       int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
     std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
-                 "FILE | --state-leaks) [--pending FILE] [--metrics FILE] [--cannot-render FILE]\n";
+                 "FILE | --state-leaks) [--metrics FILE] [--cannot-render FILE]\n";
     return 2;
   }
   try {
     if (demos(paths).empty()) throw cglab::RuntimeError("the demo list " + paths.demo_list + " is empty");
-    if (!pending_file.empty()) pending = read_pending(pending_file);
     if (!metrics_file.empty()) metric_checks = read_metric_checks(metrics_file);
     if (!cannot_render_file.empty()) cannot_render = read_cannot_render(cannot_render_file);
     if (!backend.empty()) register_goldens(backend);
