@@ -138,18 +138,22 @@ endif()
 
 # Every demo in a real GLX window under Xvfb, a few frames, against the same goldens.
 find_program(XVFB_RUN xvfb-run)
+# -noreset: by default Xvfb resets when its last client leaves, and a demo that connects during the
+# reset fails ("Failed to open display"): in about half the runs of window.golden, whose demos
+# connect one after the other.
+set(XVFB_SERVER_ARGS "-screen 0 1280x1024x24 -noreset")
 if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
-  add_test(NAME window.golden COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+  add_test(NAME window.golden COMMAND ${XVFB_RUN} -a -s ${XVFB_SERVER_ARGS}
            $<TARGET_FILE:golden_tests> ${golden_args} --backend window)
   # One Xvfb test at a time: two `xvfb-run -a` started together can pick the same display number.
   set_tests_properties(window.golden PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb_run)
   # A lit demo's memory after 2000 window frames against after 200 (soak/soak_test.cpp).
   add_executable(soak_tests soak/soak_test.cpp)
   target_link_libraries(soak_tests PRIVATE cglab_test_support)
-  add_test(NAME window.soak COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:soak_tests>)
+  add_test(NAME window.soak COMMAND ${XVFB_RUN} -a -s ${XVFB_SERVER_ARGS} $<TARGET_FILE:soak_tests>)
   set_tests_properties(window.soak PROPERTIES LABELS "window;soak" TIMEOUT 600 RESOURCE_LOCK xvfb_run)
   # msaa with the window's multisampled default framebuffer (target=default), which OSMesa and EGL lack.
-  add_test(NAME window.msaa_default_framebuffer COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+  add_test(NAME window.msaa_default_framebuffer COMMAND ${XVFB_RUN} -a -s ${XVFB_SERVER_ARGS}
            $<TARGET_FILE:cli_tests> --gtest_filter=MsaaWindow.*)
   set_tests_properties(window.msaa_default_framebuffer PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb_run)
   # The frame of the wider window (panel beside it) against --size and the headless picture; the
@@ -159,7 +163,7 @@ if(CGLAB_HAVE_WINDOW AND XVFB_RUN)
   target_link_libraries(window_tests PRIVATE cglab_process cglab_core X11::X11 GTest::gtest_main)
   target_compile_definitions(window_tests PRIVATE CGLAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                              CGLAB_SCRATCH_DIR="${CGLAB_TEST_OUT}")
-  add_test(NAME window.frame COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:window_tests>)
+  add_test(NAME window.frame COMMAND ${XVFB_RUN} -a -s ${XVFB_SERVER_ARGS} $<TARGET_FILE:window_tests>)
   set_tests_properties(window.frame PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb_run)
 endif()
 
