@@ -4,7 +4,8 @@
 #            every wrong render on osmesa), as the suite ran them before --batch; PNGs written, the
 #            comparisons (done in the test process either way) left out, so this is a lower bound;
 #   after  — ctest -L golden (one --batch process per demo and backend, with the comparisons), and
-#            ctest -L window (the window renders under Xvfb);
+#            the whole golden suite in one ctest run: those tests and window.golden (the window
+#            renders under Xvfb), with the same parallelism;
 #   the baseline — one bare OSMesa process per render of the whole suite (build/bin/bare_osmesa),
 #            run before and after the rest, its figure the mean of the two runs.
 # Prints the render counts, the wall times and the ratios.
@@ -56,9 +57,9 @@ per_process_run() {
       { echo "time_golden_suite: $demo/$variant on $backend failed" >&2; exit 255; }' "$build"
   calc "$(now) - $start"
 }
-ctest_run() { # LABEL
+ctest_run() { # ctest's selection, e.g. -L '^golden$'
   start=$(now)
-  ctest --test-dir "$build" -j "$jobs" -L "^$1\$" >"$scratch/ctest.log" || {
+  ctest --test-dir "$build" -j "$jobs" "$@" >"$scratch/ctest.log" || {
     cat "$scratch/ctest.log"
     exit 1
   }
@@ -67,18 +68,17 @@ ctest_run() { # LABEL
 
 bare1=$(bare_run)
 before=$(per_process_run)
-golden=$(ctest_run golden)
-window_s=0
-[ "$window" -eq 0 ] || window_s=$(ctest_run window)
+golden=$(ctest_run -L '^golden$')
+suite=$golden
+[ "$window" -eq 0 ] || suite=$(ctest_run -R '^(golden\..*|window\.golden)$')
 bare2=$(bare_run)
 bare_mean=$(calc "($bare1 + $bare2) / 2")
-suite=$(calc "$golden + $window_s")
 printf 'renders: %d headless (%d variants x osmesa, egl + %d wrong renders) + %d in a window; %d jobs in parallel\n' \
   "$headless" "$variants" "$wrong" "$window" "$jobs"
 printf 'before: one demo process per headless render: %.1f s\n' "$before"
 printf 'after: ctest -L golden (one process per demo and backend, comparisons included): %.1f s\n' "$golden"
-printf 'after: ctest -L window: %.1f s\n' "$window_s"
+printf 'after: the whole golden suite, ctest -L golden and window.golden in one run: %.1f s\n' "$suite"
 printf 'baseline: one bare OSMesa process per render of the whole suite: %.1f s (runs: %.1f s, %.1f s)\n' \
   "$bare_mean" "$bare1" "$bare2"
 printf 'ratio headless after / before: %.2f\n' "$(calc "$golden / $before")"
-printf 'ratio whole suite (golden + window) / baseline: %.2f\n' "$(calc "$suite / $bare_mean")"
+printf 'ratio whole suite / baseline: %.2f\n' "$(calc "$suite / $bare_mean")"

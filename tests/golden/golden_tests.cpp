@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -148,16 +149,26 @@ void register_test(const std::string& suite, const std::string& name, std::funct
                         });
 }
 
-// The renders of one demo's batch, made by the first test that needs them and kept for the others.
+// The renders of one demo's batch, made for the first test that needs them and kept for the others.
+// That test also starts the batch the tests reach next, so that two demo processes run at once:
+// most of a batch's time is the demo's own rendering, and the machine has more than one core.
 struct SharedBatch {
   std::string demo, backend;
   std::vector<RenderJob> jobs;
+  std::shared_ptr<SharedBatch> next;  // the batch the tests reach after this one
+  std::future<Batch> running;
   std::optional<Batch> batch;
   std::string error;  // why the batch as a whole failed
+  void start() {
+    if (!running.valid() && !batch && error.empty())
+      running = std::async(std::launch::async, [this] { return render_batch(paths, demo, backend, jobs); });
+  }
   const Render& render(size_t i) {
+    start();
+    if (next) next->start();
     if (!batch && error.empty()) {
       try {
-        batch = render_batch(paths, demo, backend, jobs);
+        batch = running.get();
       } catch (const RuntimeError& e) {
         error = e.what();
       }
@@ -166,6 +177,19 @@ struct SharedBatch {
     return batch->renders.at(i);
   }
 };
+
+// Every batch in the order the tests reach them, so that main can wait for one started ahead for
+// a test that a filter left out.
+std::vector<std::shared_ptr<SharedBatch>> batches;
+
+std::shared_ptr<SharedBatch> new_batch(const std::string& demo, const std::string& backend) {
+  auto b = std::make_shared<SharedBatch>();
+  b->demo = demo;
+  b->backend = backend;
+  if (!batches.empty()) batches.back()->next = b;
+  batches.push_back(b);
+  return b;
+}
 
 // Renders job `i` of `shared` and checks it against its golden; `expect_pass` or its opposite.
 void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const std::string& variant, bool expect_pass,
@@ -208,7 +232,7 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
 
 void register_goldens(const std::string& backend) {
   for (const auto& demo : demos(paths)) {
-    auto shared = std::make_shared<SharedBatch>(SharedBatch{demo, backend, {}, {}, {}});
+    auto shared = new_batch(demo, backend);
     for (const auto& variant : variants(paths, demo))
       shared->jobs.push_back({variant, {}, out_dir + "/" + backend + "/" + demo + "/" + variant + ".png"});
     for (size_t i = 0; i < shared->jobs.size(); ++i) {
@@ -263,7 +287,7 @@ void register_wrong_renders(const std::string& file) {
   int n = 0;
   for (const auto& w : cases) {
     auto& shared = by_demo[w.demo];
-    if (!shared) shared = std::make_shared<SharedBatch>(SharedBatch{w.demo, backend, {}, {}, {}});
+    if (!shared) shared = new_batch(w.demo, backend);
     const size_t i = shared->jobs.size();
     shared->jobs.push_back(
         {w.variant, w.settings, out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(++n) + ".png"});
@@ -435,5 +459,9 @@ int main(int argc, char** argv) {
     std::cerr << "golden_tests: error: " << e.what() << "\n";
     return 1;
   }
-  return RUN_ALL_TESTS();
+  const int failed = RUN_ALL_TESTS();
+  for (const auto& b : batches) {
+    if (b->running.valid()) b->running.wait();
+  }
+  return failed;
 }
