@@ -78,13 +78,14 @@ endif()
 if(CGLAB_HAVE_EGL)
   list(APPEND headless_backends egl)
 endif()
+# The wrong renders run with the goldens of the first headless backend (the one `make golden`
+# renders on), in the same process per demo.
+set(wrong_renders --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
 foreach(backend ${headless_backends})
-  add_test(NAME golden.${backend} COMMAND golden_tests ${golden_args} --backend ${backend})
+  add_test(NAME golden.${backend} COMMAND golden_tests ${golden_args} --backend ${backend} ${wrong_renders})
   set_tests_properties(golden.${backend} PROPERTIES LABELS golden TIMEOUT 600)
+  set(wrong_renders)
 endforeach()
-add_test(NAME golden.wrong_renders COMMAND golden_tests ${golden_args}
-         --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
-set_tests_properties(golden.wrong_renders PROPERTIES LABELS golden TIMEOUT 600)
 # The same goldens on two other rasterizers (label cross): llvmpipe with 128-bit vectors and
 # softpipe, each with its wrong renders. The variants softpipe cannot render (no multisampling)
 # must end with the error tests/golden/cross_cannot_render_softpipe.tsv names; the pictures meant
@@ -100,11 +101,9 @@ if(CGLAB_HAVE_OSMESA)
       set(cross_env LP_NATIVE_VECTOR_WIDTH=128)
     endif()
     list(APPEND cross_args --metrics ${CMAKE_CURRENT_SOURCE_DIR}/golden/cross_metrics.tsv)
-    add_test(NAME cross.${renderer} COMMAND golden_tests ${cross_args} --backend osmesa)
-    add_test(NAME cross.${renderer}.wrong_renders COMMAND golden_tests ${cross_args}
+    add_test(NAME cross.${renderer} COMMAND golden_tests ${cross_args} --backend osmesa
              --wrong-renders ${CMAKE_CURRENT_SOURCE_DIR}/golden/wrong_renders.tsv)
-    set_tests_properties(cross.${renderer} cross.${renderer}.wrong_renders PROPERTIES LABELS cross TIMEOUT 900
-                         ENVIRONMENT ${cross_env})
+    set_tests_properties(cross.${renderer} PROPERTIES LABELS cross TIMEOUT 900 ENVIRONMENT ${cross_env})
   endforeach()
 endif()
 

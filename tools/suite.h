@@ -48,7 +48,9 @@ struct Check {
 };
 
 constexpr int kGoldenSize = 256;
-constexpr int kWindowFrames = 3;
+// A window draws each variant twice and the second frame is compared: a redraw must give the same
+// picture (a frame that left state behind would not).
+constexpr int kWindowFrames = 2;
 
 std::vector<std::string> demos(const Paths& paths);
 std::vector<std::string> variants(const Paths& paths, const std::string& demo);

@@ -65,14 +65,18 @@ CompareResult compare_images(const Image& frame, const Image& golden, const Tole
     throw RuntimeError("golden is " + std::to_string(golden.width) + "x" + std::to_string(golden.height) +
                        ", frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
   }
+  CompareResult result;
+  result.tolerance = tolerance;
+  if (frame.rgb == golden.rgb) {  // most renders on the golden's own rasterizer: nothing to measure
+    result.passed = true;
+    return result;
+  }
   const OIIO::ImageBuf a = wrap(frame), b = wrap(golden);
   // Half an LSB above the threshold so that a difference of exactly threshold_lsb passes.
   const float fail = (tolerance.threshold_lsb + 0.5f) / 255.0f;
   const float warn = 0.5f / 255.0f;  // any difference at all
   // OIIO sets r.error whenever a pixel fails; nwarn counts every pixel over `warn`, fails included.
   const auto r = OIIO::ImageBufAlgo::compare(a, b, fail, warn, OIIO::ROI::All(), 1);
-  CompareResult result;
-  result.tolerance = tolerance;
   result.max_error_lsb = std::round(r.maxerror * 255.0);
   result.mean_error_lsb = r.meanerror * 255.0;
   result.rms_error_lsb = r.rms_error * 255.0;

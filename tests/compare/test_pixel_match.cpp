@@ -126,6 +126,20 @@ TEST(PixelMatch, AVanishedLineIsUnexplained) {
   EXPECT_EQ(count_matches(moved, golden, 1, 4).unexplained, 0);
 }
 
+TEST(PixelMatch, EqualImagesPassWithNothingToMeasure) {
+  const Image golden = disc(60);
+  const CompareResult same = compare_images(golden, golden, budgets());
+  EXPECT_TRUE(same.passed);
+  EXPECT_EQ(same.differing_pixels, 0);
+  EXPECT_EQ(same.max_error_lsb, 0);
+  Image one_lsb = golden;
+  one_lsb.pixel(5, 5)[2] += 1;  // not equal: measured, and within the threshold
+  const CompareResult near = compare_images(one_lsb, golden, budgets());
+  EXPECT_TRUE(near.passed);
+  EXPECT_EQ(near.differing_pixels, 1);
+  EXPECT_EQ(near.max_error_lsb, 1);
+}
+
 TEST(PixelMatch, TheDifferencePictureColoursEachPixelByItsClass) {
   const Image golden = paint([](int x, int) { return x < 100 ? 20 : 230; });
   Image frame = paint([](int x, int) { return x < 101 ? 20 : 230; });  // the edge one pixel to the right

@@ -2,9 +2,9 @@
 // (--batch), and compared with golden/<demo>/<variant>.png through OpenImageIO, loaded once for the
 // whole run. With --wrong-renders, each line of tests/golden/wrong_renders.tsv renders a variant
 // with a changed parameter or a missing GL state, and that render must FAIL its golden: proof that
-// every comparison can fail. With --state-leaks, every variant of every demo is rendered after
-// every other variant of the same demo in one context and must be, byte for byte, the variant
-// rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
+// every comparison can fail (with --backend too, in the same process per demo as the goldens). With --state-leaks,
+// every variant of every demo is rendered after every other variant of the same demo in one context and must be, byte
+// for byte, the variant rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
 // this check catches a leak. On another rasterizer (label cross), with --metrics FILE the variants
 // it lists are checked by their metrics instead of their pixels, and with --cannot-render FILE the
 // variants it lists must end with the error it names (a renderer without what they need).
@@ -182,7 +182,12 @@ struct SharedBatch {
 // a test that a filter left out.
 std::vector<std::shared_ptr<SharedBatch>> batches;
 
-std::shared_ptr<SharedBatch> new_batch(const std::string& demo, const std::string& backend) {
+// The one batch of `demo` on `backend`: the goldens and the wrong renders of a run share it, so that
+// each demo starts one process.
+std::shared_ptr<SharedBatch> batch_for(const std::string& demo, const std::string& backend) {
+  for (const auto& b : batches) {
+    if (b->demo == demo && b->backend == backend) return b;
+  }
   auto b = std::make_shared<SharedBatch>();
   b->demo = demo;
   b->backend = backend;
@@ -232,7 +237,7 @@ void check_render(const std::shared_ptr<SharedBatch>& shared, size_t i, const st
 
 void register_goldens(const std::string& backend) {
   for (const auto& demo : demos(paths)) {
-    auto shared = new_batch(demo, backend);
+    auto shared = batch_for(demo, backend);
     for (const auto& variant : variants(paths, demo))
       shared->jobs.push_back({variant, {}, out_dir + "/" + backend + "/" + demo + "/" + variant + ".png"});
     for (size_t i = 0; i < shared->jobs.size(); ++i) {
@@ -280,19 +285,17 @@ std::vector<WrongRender> read_wrong_renders(const std::string& file) {
   return cases;
 }
 
-void register_wrong_renders(const std::string& file) {
+// The wrong renders on `backend`, in the batches of its goldens where those run too.
+void register_wrong_renders(const std::string& file, const std::string& backend) {
   const auto cases = read_wrong_renders(file);
-  const std::string backend = golden_backend(paths);            // asked once, not once per case
-  std::map<std::string, std::shared_ptr<SharedBatch>> by_demo;  // one process per demo
   int n = 0;
   for (const auto& w : cases) {
-    auto& shared = by_demo[w.demo];
-    if (!shared) shared = new_batch(w.demo, backend);
+    const std::shared_ptr<SharedBatch> shared = batch_for(w.demo, backend);
     const size_t i = shared->jobs.size();
     shared->jobs.push_back(
         {w.variant, w.settings, out_dir + "/wrong/" + w.demo + "/" + w.variant + "-" + std::to_string(++n) + ".png"});
     register_test("WrongRender", w.demo + "__" + w.variant + "__" + std::to_string(n),
-                  [=, shared = shared] { check_render(shared, i, w.variant, false, w.why); });
+                  [=] { check_render(shared, i, w.variant, false, w.why); });
   }
   // Every variant of every demo has at least one wrong render.
   register_test("WrongRender", "EveryVariantIsCovered", [=] {
@@ -440,9 +443,9 @@ int main(int argc, char** argv) {
     }
   }
   if (paths.bin_dir.empty() || paths.golden_dir.empty() || out_dir.empty() ||
-      int(!backend.empty()) + int(!wrong_renders.empty()) + int(state_leaks) != 1) {
-    std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR (--backend B | --wrong-renders "
-                 "FILE | --state-leaks) [--metrics FILE] [--cannot-render FILE]\n";
+      (backend.empty() && wrong_renders.empty()) == !state_leaks) {
+    std::cerr << "golden_tests: usage: --bin DIR --demos FILE --golden DIR --out DIR ([--backend B] [--wrong-renders "
+                 "FILE] | --state-leaks) [--metrics FILE] [--cannot-render FILE]\n";
     return 2;
   }
   try {
@@ -451,7 +454,7 @@ int main(int argc, char** argv) {
     if (!cannot_render_file.empty()) cannot_render = read_cannot_render(cannot_render_file);
     if (!backend.empty()) register_goldens(backend);
     if (!wrong_renders.empty()) {
-      register_wrong_renders(wrong_renders);
+      register_wrong_renders(wrong_renders, backend.empty() ? golden_backend(paths) : backend);
       register_tolerance_checks();
     }
     if (state_leaks) register_state_leaks();
