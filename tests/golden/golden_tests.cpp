@@ -2,12 +2,13 @@
 // (--batch), and compared with golden/<demo>/<variant>.png through OpenImageIO, loaded once for the
 // whole run. With --wrong-renders, each line of tests/golden/wrong_renders.tsv renders a variant
 // with a changed parameter or a missing GL state, and that render must FAIL its golden: proof that
-// every comparison can fail (with --backend too, in the same process per demo as the goldens). With --state-leaks,
-// every variant of every demo is rendered after every other variant of the same demo in one context and must be, byte
-// for byte, the variant rendered alone; the leaky_demo fixture with the frame runner's bracket switched off proves that
-// this check catches a leak. On another rasterizer (label cross), with --metrics FILE the variants
-// it lists are checked by their metrics instead of their pixels, and with --cannot-render FILE the
-// variants it lists must end with the error it names (a renderer without what they need).
+// every comparison can fail (with --backend too, in the same process per demo as the goldens).
+// With --state-leaks, every variant of every demo is rendered after every other variant of the
+// same demo in one context and must be, byte for byte, the variant rendered alone; the leaky_demo
+// fixture with the frame runner's bracket switched off proves that this check catches a leak. On
+// another rasterizer (label cross), with --metrics FILE the variants it lists are checked by their
+// metrics instead of their pixels, and with --cannot-render FILE the variants it lists must end
+// with the error it names (a renderer without what they need).
 #include <gtest/gtest.h>
 
 #include <algorithm>
